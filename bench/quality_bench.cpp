@@ -13,8 +13,8 @@
 #include <map>
 #include <string>
 
-#include "planner/quality.h"
-#include "tests/planner/random_contacts.h"
+#include "planner/quality/quality.h"
+#include "tests/planner/quality/random_contacts.h"
 
 namespace {
 

@@ -1,20 +1,25 @@
-# graspsim::planner — scene files, approach/close, contacts, quality, sampling, results, shake, CLI.
+# The planner's stages, one library per folder, in the order of the data flow (README "Where
+# things are"):
+#   quality/  contacts, friction pyramids, wrench hull (Eigen, Qhull)
+#   .         the pipeline: approach, closing, contacts, obstacle checks, sampling, ranking, results
+#   shake/    the dynamic shake test (sim's dynamics world with the hand)
+#   render/   pictures of hands and grasps
+#   scene/    the scene file: YAML -> each stage's own parameter structs
+#   app/      one library call per command (check, color, render, plan, shake), used by every
+#             front end
+#   cli/      the graspsim program: parse options, call one app function, print
+add_subdirectory(quality)
+
 file(GLOB GRASPSIM_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT GRASPSIM_PLANNER_SOURCES)  # a folder whose sources have not landed yet still links
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty.cpp "")
-  set(GRASPSIM_PLANNER_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/empty.cpp)
-endif()
 add_library(graspsim_planner STATIC ${GRASPSIM_PLANNER_SOURCES})
 add_library(graspsim::planner ALIAS graspsim_planner)
 target_include_directories(graspsim_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_planner
-  PUBLIC graspsim::hand graspsim::sim
-  PRIVATE PkgConfig::YAMLCPP Qhull::qhull_r Qhull::qhullcpp nlohmann_json::nlohmann_json
-          TBB::tbb PkgConfig::BULLET)
-target_compile_definitions(graspsim_planner PRIVATE BT_USE_DOUBLE_PRECISION)
+  PUBLIC graspsim::hand graspsim::sim graspsim::quality
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
 
-# The command-line program: one file per subcommand in cli/.
-file(GLOB GRASPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(graspsim ${GRASPSIM_CLI_SOURCES})
-target_link_libraries(graspsim PRIVATE graspsim::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
-install(TARGETS graspsim RUNTIME DESTINATION bin)
+add_subdirectory(shake)
+add_subdirectory(render)
+add_subdirectory(scene)
+add_subdirectory(app)
+add_subdirectory(cli)

@@ -8,7 +8,7 @@
 
 #include "hand/kinematics.h"
 #include "planner/parallel.h"
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 #include "planner/sampling.h"
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
@@ -76,6 +76,14 @@ Planner::Worker& Planner::Worker::operator=(Worker&&) noexcept = default;
 Planner::~Planner() = default;
 const ApproachLine& Planner::approach() const { return impl_->line; }
 double Planner::start_distance() const { return impl_->start; }
+
+Eigen::Isometry3d Planner::StartPalmPose(double roll) const {
+  const Impl& m = *impl_;
+  Isometry3d X_WG0 = Isometry3d::Identity();
+  X_WG0.linear() = GcpRotation(m.line.d_W, roll);
+  X_WG0.translation() = m.line.p_W - m.start * m.line.d_W;
+  return X_WG0 * m.X_HG.inverse();
+}
 
 Planner::Planner(const PlanRequest& request, const hand::HandModel& hand)
     : impl_(std::make_unique<Impl>(request, hand)) {
@@ -218,10 +226,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
 
   // 1. the open hand at the start of the approach line
   const Vector3d d = m.line.d_W;
-  Isometry3d X_WG0 = Isometry3d::Identity();
-  X_WG0.linear() = GcpRotation(d, roll);
-  X_WG0.translation() = m.line.p_W - m.start * d;
-  const Isometry3d X_WH0 = X_WG0 * m.X_HG.inverse();
+  const Isometry3d X_WH0 = StartPalmPose(roll);
   VectorXd q = m.grip.q_open;
   const std::vector<Isometry3d> X_WL0 = hand::LinkPoses(m.hand, X_WH0, q);
   std::vector<int> all(m.shapes.size());

@@ -55,6 +55,8 @@ class Planner {
   const ApproachLine& approach() const;
   /// Where the GCP starts (m along the approach line before the snapped point).
   double start_distance() const;
+  /// Pose X_WH of the open hand's palm H at the start of the approach for a roll (rad).
+  Eigen::Isometry3d StartPalmPose(double roll) const;
 
   /// A thread's own collision world over the shared meshes.
   class Worker {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "planner/approach.h"
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 #include "sim/collision_world.h"
 #include "sim/triangle_mesh.h"
 

@@ -229,35 +229,6 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
   return out.str();
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  static std::atomic<int> counter{0};
-  const std::filesystem::path target(path);
-  std::string name = ".";
-  name.append(target.filename().string());
-  name.append(".tmp.");
-  name.append(std::to_string(::getpid()));
-  name.append(".");
-  name.append(std::to_string(counter++));
-  const std::filesystem::path tmp = target.parent_path() / name;
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    f.flush();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError(path + ": cannot write (" + ec.message() + ")");
-  }
-}
 
 std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
                                          const std::string& name_for_messages) {

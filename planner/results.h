@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/contact.h"
+#include "planner/quality/contact.h"
 #include "planner/plan_request.h"
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 
 namespace graspsim::planner {
 
@@ -89,9 +89,6 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
 /// The grasps as CSV (header row + one row per grasp).
 std::string GraspsCsv(const std::vector<GraspResult>& grasps);
 
-/// Writes `text` to `path` through a temporary file in the same folder and a rename, so `path`
-/// never holds a partial file. Throws InputError if the folder is not writable.
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 /// Reads the grasps of a grasps.json document (what GraspsJson wrote). Throws InputError
 /// "file: grasps[3].contacts[1].normal: expected ... (was ...)" on malformed input.

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "sim/atomic_file.h"
 #include "sim/error.h"
 
 namespace graspsim::sim {
@@ -84,21 +85,6 @@ void Image::Blit(const Image& src, int x, int y) {
 
 namespace {
 
-// Removes the temporary file unless released: no partial output survives an error.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
-  ~TemporaryFile() {
-    if (!path_.empty()) std::remove(path_.c_str());
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  void Release() { path_.clear(); }
-
- private:
-  std::string path_;
-};
-
 std::string Errno() { return std::strerror(errno); }
 
 // "path: what" (built with += : GCC 12 warns falsely about "literal" + std::string&&).
@@ -113,61 +99,27 @@ InputError FileError(const std::string& path, const std::string& what) {
 
 void WritePng(const Image& image, const std::string& path) {
   if (image.empty()) throw FileError(path, "cannot write an empty image (was 0 x 0)");
-  const std::filesystem::path target(path);
-  if (target.filename().empty()) {
-    throw FileError(path, "cannot write PNG (was a folder name, expected a file name)");
-  }
-  // the temporary lives next to the target so the rename stays on one file system; O_EXCL
-  // makes the name ours alone, and mode 0666 lets the umask decide the permissions as usual
-  static std::atomic<unsigned> counter{0};
-  std::string temp_name;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    std::string name(".");
-    name += target.filename().string();
-    name += '.';
-    name += std::to_string(getpid());
-    name += '.';
-    name += std::to_string(counter++);
-    name += ".tmp";
-    temp_name = (target.parent_path() / name).string();
-    fd = open(temp_name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) {
-    const std::string folder =
-        target.parent_path().empty() ? std::string(".") : target.parent_path().string();
-    throw FileError(path,
-                     "cannot write PNG (was: " + Errno() + " in folder " + folder +
-                         ", expected an existing writable folder)");
-  }
-  TemporaryFile guard(temp_name);
-  FILE* file = fdopen(fd, "wb");
-  if (file == nullptr) {
-    close(fd);
-    throw FileError(path, "cannot write PNG (was: " + Errno() + ")");
-  }
-
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width());
   png.height = static_cast<png_uint_32>(image.height());
   png.format = PNG_FORMAT_RGB;
-  const int ok = png_image_write_to_stdio(&png, file, 0, image.bytes().data(),
-                                          3 * image.width(), nullptr);
+  // encoded in memory first (size query, then the bytes), written by the one atomic writer
+  png_alloc_size_t size = 0;
+  const int stride = 3 * image.width();
+  bool ok = png_image_write_to_memory(&png, nullptr, &size, 0, image.bytes().data(), stride,
+                                      nullptr) != 0;
+  std::string bytes(ok ? size : 0, '\0');
+  if (ok) {
+    ok = png_image_write_to_memory(&png, bytes.data(), &size, 0, image.bytes().data(), stride,
+                                   nullptr) != 0;
+  }
   const std::string png_message = png.message;
   png_image_free(&png);
-  const bool flushed = std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!ok || !flushed || !closed) {
-    throw FileError(path,
-                     "cannot write PNG (was: " + (ok ? Errno() : png_message) + ")");
-  }
-  if (std::rename(temp_name.c_str(), path.c_str()) != 0) {
-    throw FileError(path, "cannot write PNG (was: rename failed: " + Errno() + ")");
-  }
-  guard.Release();
+  if (!ok) throw FileError(path, "cannot encode PNG (was: " + png_message + ")");
+  bytes.resize(size);
+  WriteFileAtomically(path, bytes);
 }
 
 Image ReadPng(const std::string& path) {

@@ -100,32 +100,4 @@ std::string EncodePly(const TriangleMesh& mesh, const PlyVertexData& data,
   return out;
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& contents) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::random_device rd;
-  const fs::path tmp =
-      target.parent_path() / (target.filename().string() + ".tmp" + std::to_string(rd()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) {
-      throw InputError(path + ": cannot write (" + std::strerror(errno) +
-                       "; expected a writable folder)");
-    }
-    f.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path + ": writing failed (expected space on the device)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot replace the file (" + ec.message() + ")");
-  }
-}
-
 }  // namespace graspsim::sim

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <string>
+
+#include "sim/atomic_file.h"
 #include <vector>
 
 #include "sim/triangle_mesh.h"
@@ -25,8 +27,5 @@ struct PlyVertexData {
 std::string EncodePly(const TriangleMesh& mesh, const PlyVertexData& data,
                       const std::string& comment = "");
 
-/// Writes `contents` to `path` atomically: a temporary file in the same folder, flushed, then
-/// renamed over `path`. Throws InputError naming the path when it cannot be written.
-void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace graspsim::sim

@@ -1,25 +1,56 @@
-# One GoogleTest executable per *_test.cpp; the folders mirror the source tree.
+# One GoogleTest executable per tests/ folder (mirroring the source tree), linking only the
+# library it tests; *_slow_test.cpp files of a folder form a second executable labelled slow
+# (whole plans, bulk mesh walks: the sanitizer run skips them). Only tests/cli depends on the
+# graspsim program. GoogleTest and Eigen are precompiled once and reused by every executable.
 include(GoogleTest)
 set(GRASPSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
-foreach(dir sim hand planner cli)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  foreach(src ${tests})
-    get_filename_component(name ${src} NAME_WE)
-    set(target ${dir}_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE graspsim::planner GTest::gtest GTest::gtest_main
-      GTest::gmock nlohmann_json::nlohmann_json)
+
+add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
+target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
+target_precompile_headers(graspsim_test_pch PUBLIC
+  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+
+# graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
+function(graspsim_tests folder name)
+  file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  set(fast "")
+  set(slow "")
+  foreach(src ${all})
+    if(src MATCHES "_slow_test\\.cpp$")
+      list(APPEND slow ${src})
+    else()
+      list(APPEND fast ${src})
+    endif()
+  endforeach()
+  foreach(kind fast slow)
+    if(NOT ${kind})
+      continue()
+    endif()
+    set(target ${name})
+    if(kind STREQUAL "slow")
+      set(target ${name}_slow)
+    endif()
+    add_executable(${target} ${${kind}})
+    target_link_libraries(${target} PRIVATE ${ARGN} graspsim_test_pch GTest::gtest_main)
+    target_precompile_headers(${target} REUSE_FROM graspsim_test_pch)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE
       GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      GRASPSIM_BINARY="$<TARGET_FILE:graspsim>"
       GRASPSIM_TEST_DATA_DIR="${GRASPSIM_TEST_DATA_DIR}")
-    add_dependencies(${target} graspsim)
-    # files named *_slow_test.cpp (whole plans, bulk mesh walks) are labelled slow: the
-    # sanitizer run in scripts/test skips them
-    set(labels fast)
-    if(name MATCHES "_slow_test$")
-      set(labels slow)
-    endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${labels})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${kind})
   endforeach()
+endfunction()
+
+graspsim_tests(sim sim_tests graspsim::sim)
+graspsim_tests(hand hand_tests graspsim::hand)
+graspsim_tests(planner/quality quality_tests graspsim::quality)
+graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json)
+graspsim_tests(planner/shake shake_tests graspsim::shake)
+graspsim_tests(planner/render render_tests graspsim::render)
+graspsim_tests(planner/scene scene_tests graspsim::scene)
+graspsim_tests(planner/app app_tests graspsim::app)
+graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json)
+foreach(target cli_tests cli_tests_slow)
+  target_compile_definitions(${target} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
+  add_dependencies(${target} graspsim)
 endforeach()

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "planner/cli/commands.h"
-#include "planner/scene.h"
+#include "planner/scene/scene.h"
 #include "sim/error.h"
 #include "sim/mesh_io.h"
 #include "sim/mesh_report.h"

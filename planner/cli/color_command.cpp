@@ -11,13 +11,13 @@
 
 #include "planner/cli/commands.h"
 
-#if __has_include("planner/scene.h") && __has_include("sim/mesh_io.h") && \
+#if __has_include("planner/scene/scene.h") && __has_include("sim/mesh_io.h") && \
     __has_include("sim/mesh_orientation.h") && __has_include("sim/mesh_repair.h") && \
     __has_include("sim/renderer.h") && __has_include("sim/colormap.h")
 #define GRASPSIM_COLOR_COMMAND 1
 #include <nlohmann/json.hpp>
 
-#include "planner/scene.h"
+#include "planner/scene/scene.h"
 #include "sim/colormap.h"
 #include "sim/error.h"
 #include "sim/feasibility.h"

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "planner/hand_render.h"
+#include "planner/render/hand_render.h"
 #include "sim/error.h"
 
 #include "hand/hand_model.h"

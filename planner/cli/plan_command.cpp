@@ -13,11 +13,11 @@
 
 #include "hand/hand_model.h"
 #include "planner/cli/commands.h"
-#include "planner/grasp_render.h"
+#include "planner/render/grasp_render.h"
 #include "planner/plan.h"
 #include "planner/results.h"
-#include "planner/scene.h"
-#include "planner/scene_plan.h"
+#include "planner/scene/scene.h"
+#include "planner/app/scene_plan.h"
 #include "sim/error.h"
 
 namespace graspsim::cli {

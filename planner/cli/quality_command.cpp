@@ -11,7 +11,7 @@
 #include <string>
 
 #include "planner/cli/commands.h"
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 #include "sim/error.h"
 
 namespace graspsim::cli {

@@ -18,9 +18,9 @@
 
 #include "planner/cli/commands.h"
 #include "planner/results.h"
-#include "planner/scene.h"
-#include "planner/scene_plan.h"
-#include "planner/shake.h"
+#include "planner/scene/scene.h"
+#include "planner/app/scene_plan.h"
+#include "planner/shake/shake.h"
 #include "sim/error.h"
 
 namespace graspsim::cli {

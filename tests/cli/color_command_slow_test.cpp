@@ -39,7 +39,7 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-#if __has_include("planner/scene.h") && __has_include("sim/mesh_io.h") && \
+#if __has_include("planner/scene/scene.h") && __has_include("sim/mesh_io.h") && \
     __has_include("sim/renderer.h")
 
 TEST(ColorCommand, WritesPlyCsvPngAndSuggestionsForTheTunnelConsole) {

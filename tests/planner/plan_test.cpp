@@ -195,8 +195,10 @@ TEST(Planner, LeavesEveryDofClosedOrStoppedByATouchingLinkDistalToIt) {
   Planner::Worker w = planner.MakeWorker();
   const GraspResult g = planner.RunSampleWithRoll(w, 0, 0.3);
   const hand::Grip& grip = hand.GetGrip("Pinch");
+  int stopped = 0;
   for (int j = 0; j < hand.num_dofs(); ++j) {
     if (std::abs(g.joints[j] - grip.q_closed[j]) < 1e-12) continue;
+    ++stopped;
     // some link moved by this DOF touches the part
     bool touching = false;
     for (const Contact& c : g.contacts) {
@@ -208,6 +210,8 @@ TEST(Planner, LeavesEveryDofClosedOrStoppedByATouchingLinkDistalToIt) {
     }
     EXPECT_TRUE(touching) << hand.dofs()[j].name << " stopped at " << g.joints[j];
   }
+  // the box is narrower than the closed pinch: some DOF must have been stopped by a touch
+  EXPECT_GT(stopped, 0) << "every DOF reached closed: the case under test did not happen";
 }
 
 TEST(Planner, RejectsAGraspWhoseHandTouchesAnObstacle) {

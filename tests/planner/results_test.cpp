@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 #include "sim/error.h"
 
 namespace graspsim::planner {

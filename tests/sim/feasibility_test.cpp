@@ -626,11 +626,11 @@ TEST(EncodePly, WritesAHeaderAndBinaryRecordsThatReadBack) {
 
 // ---- the paper's tunnel console (Figure 2), once scene files and mesh loading are built ----
 
-#if __has_include("planner/scene.h") && __has_include("sim/mesh_io.h") && \
+#if __has_include("planner/scene/scene.h") && __has_include("sim/mesh_io.h") && \
     __has_include("sim/mesh_orientation.h") && __has_include("sim/mesh_repair.h")
 }  // namespace
 }  // namespace graspsim::sim
-#include "planner/scene.h"
+#include "planner/scene/scene.h"
 #include "sim/mesh_io.h"
 #include "sim/mesh_orientation.h"
 #include "sim/mesh_repair.h"

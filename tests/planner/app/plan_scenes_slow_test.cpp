@@ -13,8 +13,8 @@
 
 #include "hand/kinematics.h"
 #include "planner/plan.h"
-#include "planner/scene.h"
-#include "planner/scene_plan.h"
+#include "planner/scene/scene.h"
+#include "planner/app/scene_plan.h"
 #include "sim/collision_world.h"
 
 namespace graspsim::planner {
@@ -73,11 +73,15 @@ TEST(CylinderScene, NoFinalHandPenetratesTheTable) {
   sim::CollisionWorld world;
   for (const PlanObstacle& o : plan.request.obstacles)
     world.AddMesh(sim::CollisionMesh::Build(o.mesh_B), o.X_WB);
-  for (const GraspResult& g : result.grasps)
+  ASSERT_GT(world.num_meshes(), 0) << "the scene has a table";
+  int checked = 0;
+  for (const GraspResult& g : result.grasps) {
+    if (!g.usable()) continue;
+    ++checked;
     for (int i = 0; i < world.num_meshes(); ++i)
-      if (g.usable()) {
-        EXPECT_GT(HandClearance(plan.hand, g, world, i), 0) << "grasp " << g.id;
-      }
+      EXPECT_GT(HandClearance(plan.hand, g, world, i), 0) << "grasp " << g.id;
+  }
+  EXPECT_GT(checked, 0) << "no usable grasp to check";
 }
 
 TEST(CemBoxScene, CylindricalPowerGripFindsUsableGraspsAndChecksEveryPathPose) {
@@ -110,31 +114,6 @@ TEST(CemBoxScene, CylindricalPowerGripFindsUsableGraspsAndChecksEveryPathPose) {
         EXPECT_GT(HandClearance(plan.hand, moved, world, i), 0) << "grasp " << g.id;
     }
   }
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-TEST(PlanCommand, WritesIdenticalGraspFilesWithOneAndTwoThreads) {
-  const auto dir = std::filesystem::temp_directory_path() / "graspsim_plan_threads_test";
-  std::filesystem::remove_all(dir);
-  std::string files[2];
-  for (int threads : {1, 2}) {
-    const auto out = dir / std::to_string(threads);
-    const std::string cmd = std::string(GRASPSIM_BINARY) + " plan " + kScenes +
-                            "cylinder.yaml --grasps 24 --no-png -q --threads " +
-                            std::to_string(threads) + " -o " + out.string() + " > /dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    files[threads - 1] = Slurp((out / "grasps.json").string());
-    EXPECT_EQ(Slurp((out / "grasps.csv").string()).empty(), false);
-  }
-  EXPECT_FALSE(files[0].empty());
-  EXPECT_EQ(files[0], files[1]);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ReferencePath, AgreesWithTheFastPathOnTheSameSamples) {

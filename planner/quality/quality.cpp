@@ -1,6 +1,6 @@
 // Grasp quality: friction pyramids, the grasp wrench hull, epsilon and volume.
 
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "sim/error.h"
-#include "sim/mesh_geometry.h"
 
 namespace graspsim::planner {
 namespace {
@@ -113,51 +112,28 @@ std::string ToString(QualityParams::TorqueScaleKind kind) {
   return "r_max";
 }
 
-double TorqueScale(const sim::TriangleMesh& mesh_F, const Eigen::Vector3d& p_FO,
+double TorqueScale(const std::vector<Eigen::Vector3d>& p_FV, const Eigen::Vector3d& p_FO,
                    QualityParams::TorqueScaleKind kind) {
   if (kind == QualityParams::TorqueScaleKind::kOne) return 1.0;
-  if (mesh_F.vertices.empty()) {
+  if (p_FV.empty()) {
     throw InputError("torque scale of an empty part mesh (was 0 vertices, expected at least 1)");
   }
   double r = 0.0;
   if (kind == QualityParams::TorqueScaleKind::kRmax) {
-    for (const Eigen::Vector3d& v : mesh_F.vertices) r = std::max(r, (v - p_FO).norm());
+    for (const Eigen::Vector3d& v : p_FV) r = std::max(r, (v - p_FO).norm());
   } else {
-    r = 0.5 * sim::Bounds(mesh_F).extent().maxCoeff();
+    Eigen::Vector3d lo = p_FV.front(), hi = p_FV.front();
+    for (const Eigen::Vector3d& v : p_FV) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    r = 0.5 * (hi - lo).maxCoeff();
   }
   if (!(r > 0.0) || !std::isfinite(r)) {
     throw InputError("torque scale " + ToString(kind) + " of the part is " + Num(r) +
                      " (expected a finite value > 0: is the part of zero size?)");
   }
   return r;
-}
-
-Eigen::Vector3d MeshCentreOfMass(const sim::TriangleMesh& mesh_F) {
-  if (mesh_F.vertices.empty()) {
-    throw InputError("centre of mass of an empty part mesh (expected at least one triangle)");
-  }
-  // signed tetrahedra from a reference point inside the bounds (less cancellation than 0)
-  const Eigen::Vector3d ref = sim::Bounds(mesh_F).center();
-  double volume = 0.0;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  double area = 0.0;
-  Eigen::Vector3d area_moment = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3i& t : mesh_F.triangles) {
-    const Eigen::Vector3d a = mesh_F.vertices[t[0]] - ref;
-    const Eigen::Vector3d b = mesh_F.vertices[t[1]] - ref;
-    const Eigen::Vector3d c = mesh_F.vertices[t[2]] - ref;
-    const double v = a.dot(b.cross(c)) / 6.0;
-    volume += v;
-    moment += v * (a + b + c) / 4.0;
-    const double s = 0.5 * (b - a).cross(c - a).norm();
-    area += s;
-    area_moment += s * (a + b + c) / 3.0;
-  }
-  const double size = sim::Bounds(mesh_F).extent().maxCoeff();
-  if (std::abs(volume) > 1e-9 * size * size * size) return ref + moment / volume;
-  if (area > 0.0) return ref + area_moment / area;
-  throw InputError("centre of mass of a part mesh with no area (was " +
-                   std::to_string(mesh_F.num_triangles()) + " triangles, all degenerate)");
 }
 
 void ValidateQualityParams(const QualityParams& params) {

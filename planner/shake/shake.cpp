@@ -1,4 +1,4 @@
-#include "planner/shake.h"
+#include "planner/shake/shake.h"
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
@@ -275,21 +275,6 @@ std::vector<double> BalancedSqueeze(const std::vector<Vector3d>& u, const std::v
 }
 
 }  // namespace
-
-ShakeParams ShakeParamsFrom(const ShakeSpec& spec, double mu) {
-  ShakeParams p;
-  p.duration_s = spec.duration_s;
-  p.oscillation_s = spec.oscillation_s;
-  p.gravity = spec.gravity;
-  p.amplitude = spec.amplitude;
-  p.frequency_hz = spec.frequency_hz;
-  p.slip_m = spec.slip;
-  p.slip_angle_rad = spec.slip_angle;
-  p.max_finger_force_n = spec.max_finger_force_n;
-  p.timestep_s = spec.timestep_s;
-  p.mu = mu;
-  return p;
-}
 
 ShakePart ShakePartFromMesh(const sim::TriangleMesh& mesh_P, const Isometry3d& X_WP,
                             std::optional<double> mass, std::optional<Vector3d> p_PCm,

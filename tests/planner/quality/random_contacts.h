@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "planner/contact.h"
-#include "planner/quality.h"
+#include "planner/quality/contact.h"
+#include "planner/quality/quality.h"
 
 namespace graspsim::planner::testing {
 

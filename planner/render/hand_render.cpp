@@ -1,4 +1,4 @@
-#include "planner/hand_render.h"
+#include "planner/render/hand_render.h"
 
 #include <cctype>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // Tests of planner/quality.h: friction pyramids, analytic epsilon, properties, degenerate
 // grasps, fast == reference, threads.
 
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "sim/error.h"
-#include "tests/planner/quality_test_util.h"
-#include "tests/planner/random_contacts.h"
+#include "tests/planner/quality/quality_test_util.h"
+#include "tests/planner/quality/random_contacts.h"
 
 namespace graspsim::planner {
 namespace {
@@ -445,32 +445,25 @@ TEST(EvaluateGrasp, GivesTheSameResultsFromSeveralThreadsAtOnce) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// torque scale and centre of mass from a part mesh
+// torque scale from a part's vertices
 
-sim::TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  sim::TriangleMesh mesh;
+// the 8 corners of an axis-aligned box
+std::vector<Eigen::Vector3d> BoxCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  std::vector<Eigen::Vector3d> corners;
   for (int i = 0; i < 8; ++i) {
-    mesh.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
-                               i & 4 ? hi.z() : lo.z());
+    corners.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
   }
-  // outward (CCW seen from outside) quads split in two
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
+  return corners;
 }
 
 TEST(TorqueScale, OfABoxIsItsHalfDiagonalHalfExtentOrOne) {
-  const sim::TriangleMesh box = Box({1, 2, 3}, {1.2, 2.6, 3.4});  // 0.2 x 0.6 x 0.4
+  const std::vector<Eigen::Vector3d> box = BoxCorners({1, 2, 3}, {1.2, 2.6, 3.4});  // 0.2 x 0.6 x 0.4
   const Eigen::Vector3d centre(1.1, 2.3, 3.2);
   using Kind = QualityParams::TorqueScaleKind;
   EXPECT_NEAR(TorqueScale(box, centre, Kind::kRmax), std::sqrt(0.01 + 0.09 + 0.04), 1e-12);
   EXPECT_NEAR(TorqueScale(box, centre, Kind::kHalfBbox), 0.3, 1e-12);
   EXPECT_EQ(TorqueScale(box, centre, Kind::kOne), 1.0);
-  EXPECT_THROW(TorqueScale(sim::TriangleMesh{}, centre, Kind::kRmax), InputError);
+  EXPECT_THROW(TorqueScale({}, centre, Kind::kRmax), InputError);
   EXPECT_EQ(ParseTorqueScaleKind("half_bbox"), Kind::kHalfBbox);
   EXPECT_EQ(ToString(ParseTorqueScaleKind("r_max")), "r_max");
   try {
@@ -481,15 +474,6 @@ TEST(TorqueScale, OfABoxIsItsHalfDiagonalHalfExtentOrOne) {
   }
 }
 
-TEST(MeshCentreOfMass, OfABoxIsItsCentreAndOfAnOpenSheetItsAreaCentroid) {
-  const sim::TriangleMesh box = Box({1, 2, 3}, {1.2, 2.6, 3.4});
-  EXPECT_LT((MeshCentreOfMass(box) - Eigen::Vector3d(1.1, 2.3, 3.2)).norm(), 1e-12);
-  sim::TriangleMesh sheet;
-  sheet.vertices = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}};
-  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
-  EXPECT_LT((MeshCentreOfMass(sheet) - Eigen::Vector3d(1, 0.5, 0)).norm(), 1e-12);
-  EXPECT_THROW(MeshCentreOfMass(sim::TriangleMesh{}), InputError);
-}
 
 }  // namespace
 }  // namespace graspsim::planner

@@ -13,7 +13,7 @@
 // inertia, whose collision shape is the convex hull of its mesh.
 //
 //   planner::ShakePart part{mesh_W, 0.2, p_WCm};
-//   planner::ShakeOutcome r = planner::ShakeTest(hand, grasp, part, ShakeParamsFor(scene));
+//   planner::ShakeOutcome r = planner::ShakeTest(hand, grasp, part, scene.shake.params);
 
 #include <Eigen/Core>
 #include <optional>
@@ -22,7 +22,6 @@
 
 #include "hand/hand_model.h"
 #include "planner/results.h"
-#include "planner/scene.h"
 #include "sim/triangle_mesh.h"
 
 namespace graspsim::planner {
@@ -53,11 +52,8 @@ struct ShakeParams {
   double ramp_s = 0.05;           ///< gravity ramps linearly from 0 over this time
   double squeeze_depth_m = 0.005; ///< spring rest point inside the part along the push direction
   double link_density = 1100;     ///< kg/m^3 of the moving links (soft tissue + bone ~ 1.1 g/cm^3)
-  double part_density = 1000;     ///< kg/m^3, only for ShakePartFromScene when the scene has no mass
+  double part_density = 1000;     ///< kg/m^3, for ShakePartFromMesh when the scene gives no mass
 };
-
-/// The scene's shake section with the friction coefficient of the grasp's quality parameters.
-ShakeParams ShakeParamsFrom(const ShakeSpec& spec, double mu);
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm
 /// axes), then "oscillate".

@@ -1,7 +1,7 @@
 // Qhull on 6D wrench sets: the full hull (reference and complete evaluations) and the
 // closest-facet search that builds only the part of the hull near the origin.
 
-#include "planner/wrench_hull.h"
+#include "planner/quality/wrench_hull.h"
 
 #include <libqhull_r/qhull_ra.h>
 #include <libqhullcpp/QhullQh.h>

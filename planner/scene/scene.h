@@ -15,6 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "hand/hand_tables.h"
+#include "planner/plan_request.h"
+#include "planner/quality/quality.h"
+#include "planner/shake/shake.h"
+#include "sim/feasibility.h"
+#include "sim/renderer.h"
+
 namespace graspsim::planner {
 
 /// Length unit of a scene file or a mesh: the number of metres in one unit.
@@ -49,23 +56,9 @@ struct ObstacleSpec {
   int line = 0;               ///< line of the list item
 };
 
-/// Built-in hand sizes by percentile: name (e.g. "p50_male") and the two measures (m).
-struct HandSizePercentile {
-  const char* name;
-  double hand_length;   ///< wrist crease to tip of the middle finger (m)
-  double hand_breadth;  ///< across the metacarpal heads (m)
-};
-
-/// The percentile table the scene parser accepts: 5th/50th/95th percentiles of women and men
-/// from ANSUR II (Gordon et al. 2014), as the built-in hand's reference size.
-const std::vector<HandSizePercentile>& HandSizePercentiles();
-
+/// The hand section: which hand, side and size (hand/hand_tables.h builds it).
 struct HandSpec {
-  std::string name = "human";      ///< built-in hand name; empty when `file` is set
-  std::string file;                ///< absolute path of a hand file; empty for a built-in hand
-  bool left = false;               ///< side: false = right hand, true = left (mirrored)
-  std::optional<double> hand_length;   ///< m; unset = the model's own size
-  std::optional<double> hand_breadth;  ///< m; unset = scale with hand_length (or model size)
+  hand::HandChoice choice;
   std::string percentile;          ///< the percentile name when the size was given as one
   int line = 0;
 };
@@ -90,67 +83,48 @@ struct ApproachSpec {
 /// tilt(1) about its y axis (radians): d' = Ry(tilt1) Rx(tilt0) d.
 Eigen::Vector3d TiltApproach(const Eigen::Vector3d& d_P, const Eigen::Vector2d& tilt);
 
-struct PlannerSpec {
-  std::uint64_t seed = 1;          ///< sample i uses its own RNG seeded from (seed, i)
-  std::optional<double> time_s;    ///< wall-clock budget (s); stop at whichever limit comes first
-  std::optional<int> grasps;       ///< samples to evaluate (200 when neither limit is given)
-  int threads = 0;                 ///< worker threads; 0 = all hardware threads
-  enum class RankBy { kEpsilon, kVolume };
-  RankBy rank_by = RankBy::kEpsilon;
-  int max_samples = 100000;        ///< hard cap on samples under a time budget
-  double contact_tolerance = 1e-4; ///< m: bisection tolerance of approach and closing
-  double approach_step = 2e-3;     ///< m: approach step before bisection
-  double standoff = 0.05;          ///< m: GCP distance from the point where the approach starts
-  bool reference = false;          ///< use the straightforward reference path
-};
-
+/// The quality section: the friction pyramid and how torques are scaled. The torque origin and
+/// scale themselves depend on the part's mesh and pose and are resolved with it
+/// (app::ScenePlanRequest).
 struct QualitySpec {
   double mu = 0.5;                 ///< friction coefficient of the pyramids
   int edges = 8;                   ///< pyramid edges per contact
-  enum class TorqueScale { kRMax, kOne, kHalfBbox };
-  TorqueScale torque_scale = TorqueScale::kRMax;
+  QualityParams::TorqueScaleKind torque_scale = QualityParams::TorqueScaleKind::kRmax;
   /// Torque origin in the part frame (m); unset = the centre of mass.
   std::optional<Eigen::Vector3d> p_PO;
 };
 
+/// The shake section: whether `plan` shakes its best grasps, how many, and the test's own
+/// parameters (their mu is the grasp's, set when a grasp is shaken).
 struct ShakeSpec {
-  bool enabled = true;
+  bool enabled = false;            ///< `plan` shakes the best `top` usable grasps after planning
   int top = 10;                    ///< how many of the best grasps to shake
-  double duration_s = 1.0;         ///< per gravity direction (s)
-  double oscillation_s = 2.0;      ///< duration of the final oscillation (s)
-  double gravity = 9.81;           ///< m/s^2
-  double amplitude = 5.0;          ///< oscillation acceleration amplitude (m/s^2)
-  double frequency_hz = 2.0;       ///< oscillation frequency
-  double slip = 0.01;              ///< m: largest slip of the part relative to the palm to pass
-  double slip_angle = 0.17453292519943295;  ///< rad (10 degrees)
-  double max_finger_force_n = 30.0;         ///< joint motor strength as a force at the link (N)
-  double timestep_s = 1.0 / 480.0;
+  ShakeParams params;
 };
 
+/// The color section: the feasibility method and its parameters, the colour scale and the
+/// approach points to suggest.
 struct ColorSpec {
-  enum class Method { kPsd, kClearance };
-  Method method = Method::kClearance;
+  ColorSpec() {
+    params.method = sim::FeasibilityMethod::kEnvironmentClearance;
+    params.range = 0.3;
+    params.cone_rays = 0;
+  }
+  /// method (default clearance), range (default 300 mm), cone; threads come from the planner's
+  sim::FeasibilityParams params;
   double red = 0.02;               ///< m: at or below this distance a vertex is red (no room)
   double blue = 0.06;              ///< m: at or above this distance a vertex is blue (free)
-  double max_range = 0.3;          ///< m: clearance rays stop here (infinite clearance = this)
-  double cone = 0.0;               ///< rad: half-angle of the ray cone about the normal (0: one ray)
-  int rays = 1;                    ///< rays per vertex (1 when cone = 0)
+  int rays = 1;                    ///< rays per vertex as the file gives it (1 when cone = 0)
   int suggestions = 5;             ///< approach points to suggest
+  double max_edge = 0.01;          ///< m: part edges longer than this are split first (0: none)
 };
 
 struct RenderSpec {
   int width = 1024, height = 768;  ///< pixels
-  enum class View { kApproach, kIso, kFront, kSide, kTop };
-  View view = View::kIso;
+  sim::View view = sim::View::kIso;
   int supersample = 2;             ///< render this many times larger and downsample
   /// Explicit camera (world frame, m); overrides `view` when set.
-  struct Camera {
-    Eigen::Vector3d eye = Eigen::Vector3d(1, 1, 1);
-    Eigen::Vector3d target = Eigen::Vector3d::Zero();
-    Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< unit
-    double fov = 0.6108652381980153;                ///< vertical field of view (rad; 35 degrees)
-  };
-  std::optional<Camera> camera;
+  std::optional<sim::Camera> camera;
 };
 
 struct OutputSpec {
@@ -173,20 +147,14 @@ struct SceneSpec {
   std::string grip;                ///< canonical grip name (e.g. "Spherical Grip"); empty = unset
   int grip_line = 0;
   std::optional<ApproachSpec> approach;
-  PlannerSpec planner;
+  /// Planner settings (threads 0 = all cores; 200 samples when neither grasps nor time_s).
+  PlanSettings planner;
   QualitySpec quality;
   ShakeSpec shake;
   ColorSpec color;
   RenderSpec render;
   OutputSpec output;
 };
-
-/// The nine grip names of the paper, in its order.
-const std::vector<std::string>& GripNames();
-
-/// Canonical grip name for a name or alias ("Spherical Grip", "spherical_grip",
-/// "spherical-grip", "SPHERICAL GRIP"); empty when it names none of the nine.
-std::string CanonicalGripName(const std::string& name);
 
 /// Reads and validates a scene file; relative paths resolve against its folder.
 /// Throws InputError "file:line: key: expected ... (was ...)" for any problem, including a

@@ -1,6 +1,6 @@
 // The shake test: a box squeezed between two opposing pads holds when friction can carry its
 // weight (2 mu F > m g) and falls when it cannot; a hand that only touches holds nothing.
-#include "planner/shake.h"
+#include "planner/shake/shake.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/grasp_render.h"
+#include "planner/render/grasp_render.h"
 
 #include <cmath>
 #include <cstdio>
@@ -97,17 +97,6 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
   sim::WritePng(sheet, path);
   written.push_back(path);
   return written;
-}
-
-sim::View ToSimView(RenderSpec::View view) {
-  switch (view) {
-    case RenderSpec::View::kApproach: return sim::View::kApproach;
-    case RenderSpec::View::kIso: return sim::View::kIso;
-    case RenderSpec::View::kFront: return sim::View::kFront;
-    case RenderSpec::View::kSide: return sim::View::kSide;
-    case RenderSpec::View::kTop: return sim::View::kTop;
-  }
-  return sim::View::kIso;
 }
 
 }  // namespace graspsim::planner

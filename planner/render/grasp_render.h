@@ -8,7 +8,6 @@
 #include "hand/hand_model.h"
 #include "planner/plan_request.h"
 #include "planner/results.h"
-#include "planner/scene.h"
 #include "sim/image.h"
 #include "sim/renderer.h"
 
@@ -40,8 +39,5 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
                                              const std::vector<GraspResult>& ranked,
                                              const Eigen::Vector3d& approach_W,
                                              const SnapshotSettings& settings);
-
-/// The renderer's view for a scene file's render.view.
-sim::View ToSimView(RenderSpec::View view);
 
 }  // namespace graspsim::planner

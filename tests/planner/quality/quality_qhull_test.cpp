@@ -12,8 +12,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "planner/quality.h"
-#include "tests/planner/random_contacts.h"
+#include "planner/quality/quality.h"
+#include "tests/planner/quality/random_contacts.h"
 
 namespace graspsim::planner {
 namespace {

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "planner/contact.h"
+#include "planner/quality/contact.h"
 
 namespace graspsim::planner::testing {
 

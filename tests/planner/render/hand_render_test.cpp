@@ -1,6 +1,6 @@
 // Pictures of a hand's grips: the hand's shapes go into the scene, the rendered hand covers the
 // pixels its links project to, and `graspsim grips --render` writes the files or fails cleanly.
-#include "planner/hand_render.h"
+#include "planner/render/hand_render.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -118,63 +118,6 @@ TEST(GripFileStem, IsLowerCaseWithUnderscores) {
   EXPECT_EQ(GripFileStem("Prismatic 4F Pinch"), "prismatic_4f_pinch");
   EXPECT_EQ(GripFileStem("  a--b  "), "a_b");
   EXPECT_EQ(GripFileStem("--"), "grip");
-}
-
-// runs the graspsim CLI; returns (exit code, stdout + stderr)
-std::pair<int, std::string> RunCli(const std::string& args) {
-  const std::string cmd = std::string(GRASPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("graspsim_hand_render_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-TEST(GripsRenderCommand, WritesOnePngPerGripAndTheClosedContactSheet) {
-  const fs::path dir = FreshDir("ok");
-  const auto [code, out] =
-      RunCli("grips --render " + dir.string() + " --state closed --size 48x40 --supersample 1");
-  ASSERT_EQ(code, 0) << out;
-  const hand::HandModel hand = hand::BuiltInHand("human");
-  for (const hand::Grip& g : hand.grips()) {
-    const fs::path png = dir / (GripFileStem(g.name) + "_closed.png");
-    ASSERT_TRUE(fs::exists(png)) << png;
-    const sim::Image image = sim::ReadPng(png.string());
-    EXPECT_EQ(image.width(), 48);
-    EXPECT_EQ(image.height(), 40);
-    EXPECT_FALSE(fs::exists(dir / (GripFileStem(g.name) + "_open.png")));
-  }
-  const sim::Image sheet = sim::ReadPng((dir / "grips_closed.png").string());
-  EXPECT_GE(sheet.width(), 3 * 48);
-  EXPECT_GE(sheet.height(), 3 * 40);
-  EXPECT_FALSE(fs::exists(dir / "grips_open.png"));
-  fs::remove_all(dir);
-}
-
-TEST(GripsRenderCommand, FailsCleanlyWhenTheFolderCannotBeCreated) {
-  const fs::path dir = FreshDir("bad");
-  fs::create_directories(dir);
-  std::ofstream(dir / "file") << "not a folder";
-  const fs::path target = dir / "file" / "pictures";
-  const auto [code, out] = RunCli("grips --render " + target.string() + " --size 32x32");
-  EXPECT_EQ(code, 2);
-  EXPECT_NE(out.find(target.string()), std::string::npos) << out;
-  EXPECT_NE(out.find("cannot create the output folder"), std::string::npos) << out;
-  EXPECT_FALSE(fs::exists(target));
-  fs::remove_all(dir);
-}
-
-TEST(GripsRenderCommand, RejectsABadSizeAndRenderOptionsWithoutRender) {
-  EXPECT_EQ(RunCli("grips --render /tmp/x --size 10x").first, 2);
-  EXPECT_NE(RunCli("grips --size 32x32").first, 0);
 }
 
 }  // namespace

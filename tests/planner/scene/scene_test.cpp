@@ -2,7 +2,7 @@
 // input the exact line and key in the message. Inline scenes use the shipped meshes under
 // scenes/ as their base folder.
 
-#include "planner/scene.h"
+#include "planner/scene/scene.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -64,28 +64,28 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_FALSE(s.part.p_PCm.has_value());
   EXPECT_TRUE(s.obstacles.empty());
   EXPECT_TRUE(s.assembly_path.empty());
-  EXPECT_EQ(s.hand.name, "human");
-  EXPECT_TRUE(s.hand.file.empty());
-  EXPECT_FALSE(s.hand.left);
-  EXPECT_FALSE(s.hand.hand_length.has_value());
+  EXPECT_EQ(s.hand.choice.name, "human");
+  EXPECT_TRUE(s.hand.choice.file.empty());
+  EXPECT_EQ(s.hand.choice.side, hand::Side::kRight);
+  EXPECT_FALSE(s.hand.choice.length_m.has_value());
   EXPECT_TRUE(s.grip.empty());
   EXPECT_FALSE(s.approach.has_value());
   EXPECT_EQ(s.planner.seed, 1u);
   EXPECT_EQ(s.planner.grasps, 200);
   EXPECT_FALSE(s.planner.time_s.has_value());
   EXPECT_EQ(s.planner.threads, 0);
-  EXPECT_EQ(s.planner.rank_by, PlannerSpec::RankBy::kEpsilon);
+  EXPECT_EQ(s.planner.rank_by, RankBy::kEpsilon);
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.5);
   EXPECT_EQ(s.quality.edges, 8);
-  EXPECT_EQ(s.quality.torque_scale, QualitySpec::TorqueScale::kRMax);
+  EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kRmax);
   EXPECT_FALSE(s.quality.p_PO.has_value());
-  EXPECT_TRUE(s.shake.enabled);
-  EXPECT_DOUBLE_EQ(s.shake.slip, 0.01);
-  EXPECT_EQ(s.color.method, ColorSpec::Method::kClearance);
+  EXPECT_FALSE(s.shake.enabled);  // plan shakes only when asked
+  EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.01);
+  EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kEnvironmentClearance);
   EXPECT_EQ(s.color.rays, 1);
   EXPECT_EQ(s.render.width, 1024);
   EXPECT_EQ(s.render.height, 768);
-  EXPECT_EQ(s.render.view, RenderSpec::View::kIso);
+  EXPECT_EQ(s.render.view, sim::View::kIso);
   EXPECT_FALSE(s.render.camera.has_value());
   EXPECT_TRUE(s.output.dir.empty());
   EXPECT_EQ(s.output.top, 10);
@@ -121,7 +121,7 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
       "planner: {seed: 18446744073709551615, time_s: 2.5, threads: 3, rank_by: volume,",
       "          max_samples: 50, contact_tolerance_mm: 0.2, reference: yes}",
       "quality: {mu: 0.7, edges: 12, torque_scale: half_bbox, torque_origin: [0, 0, 0.1]}",
-      "shake: {enabled: false, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40}",
+      "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40}",
       "color: {method: psd, red_mm: 10, blue_mm: 30, cone_deg: 20}",
       "render: {size: [640, 480], view: top, camera: {eye: [1, 0, 1], target: [0, 0, 0]}}",
       "output: {dir: out/demo, top: 4, png: false}",
@@ -134,10 +134,10 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_EQ(s.obstacles[1].name, "wall");
   EXPECT_DOUBLE_EQ(s.obstacles[1].mesh_scale, 0.001);
   EXPECT_EQ(s.obstacles[1].line, 8);
-  EXPECT_TRUE(s.hand.left);
+  EXPECT_EQ(s.hand.choice.side, hand::Side::kLeft);
   EXPECT_EQ(s.hand.percentile, "p95_male");
-  EXPECT_DOUBLE_EQ(*s.hand.hand_length, 0.208);
-  EXPECT_DOUBLE_EQ(*s.hand.hand_breadth, 0.096);
+  EXPECT_DOUBLE_EQ(*s.hand.choice.length_m, 0.208);
+  EXPECT_DOUBLE_EQ(*s.hand.choice.breadth_m, 0.096);
   EXPECT_EQ(s.grip, "Tip Pinch");
   EXPECT_EQ(s.grip_line, 10);
   ASSERT_TRUE(s.approach.has_value());
@@ -147,22 +147,22 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_DOUBLE_EQ(*s.planner.time_s, 2.5);
   EXPECT_FALSE(s.planner.grasps.has_value());  // a time budget alone: no sample count
   EXPECT_EQ(s.planner.threads, 3);
-  EXPECT_EQ(s.planner.rank_by, PlannerSpec::RankBy::kVolume);
+  EXPECT_EQ(s.planner.rank_by, RankBy::kVolume);
   EXPECT_DOUBLE_EQ(s.planner.contact_tolerance, 2e-4);
-  EXPECT_TRUE(s.planner.reference);
+  EXPECT_EQ(s.planner.query_mode, sim::QueryMode::kReference);
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.7);
   EXPECT_EQ(s.quality.edges, 12);
-  EXPECT_EQ(s.quality.torque_scale, QualitySpec::TorqueScale::kHalfBbox);
+  EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kHalfBbox);
   EXPECT_TRUE(s.quality.p_PO->isApprox(Eigen::Vector3d(0, 0, 0.1)));
-  EXPECT_FALSE(s.shake.enabled);
-  EXPECT_DOUBLE_EQ(s.shake.slip, 0.005);
-  EXPECT_NEAR(s.shake.slip_angle, 20 * kPi / 180, 1e-12);
-  EXPECT_EQ(s.color.method, ColorSpec::Method::kPsd);
+  EXPECT_TRUE(s.shake.enabled);
+  EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
+  EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
+  EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kPointwiseShortestDistance);
   EXPECT_DOUBLE_EQ(s.color.red, 0.01);
-  EXPECT_NEAR(s.color.cone, 20 * kPi / 180, 1e-12);
+  EXPECT_NEAR(s.color.params.cone_half_angle, 20 * kPi / 180, 1e-12);
   EXPECT_EQ(s.color.rays, 16);  // a cone without a ray count gets 16 rays
   EXPECT_EQ(s.render.width, 640);
-  EXPECT_EQ(s.render.view, RenderSpec::View::kTop);
+  EXPECT_EQ(s.render.view, sim::View::kTop);
   ASSERT_TRUE(s.render.camera.has_value());
   EXPECT_TRUE(s.render.camera->eye.isApprox(Eigen::Vector3d(1, 0, 1)));
   EXPECT_EQ(s.output.dir, (fs::path(kScenes) / "out/demo").lexically_normal().string());
@@ -204,9 +204,9 @@ TEST(SceneUnits, SuffixedKeysKeepTheirOwnUnitWhateverTheSceneUnits) {
     const SceneSpec s = Parse("units: " + unit + "\n" + rest);
     EXPECT_DOUBLE_EQ(s.color.red, 0.020);
     EXPECT_DOUBLE_EQ(s.color.blue, 0.050);
-    EXPECT_DOUBLE_EQ(s.shake.slip, 0.004);
-    EXPECT_DOUBLE_EQ(*s.hand.hand_length, 0.190);
-    EXPECT_DOUBLE_EQ(*s.hand.hand_breadth, 0.090);
+    EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.004);
+    EXPECT_DOUBLE_EQ(*s.hand.choice.length_m, 0.190);
+    EXPECT_DOUBLE_EQ(*s.hand.choice.breadth_m, 0.090);
   }
 }
 
@@ -344,17 +344,17 @@ TEST(SceneAssemblyPath, ShortOrMalformedPathsAreErrors) {
 // ---- grips -----------------------------------------------------------------------------------
 
 TEST(SceneGrip, AcceptsTheNineNamesAndTheirAliases) {
-  ASSERT_EQ(GripNames().size(), 9u);
-  for (const std::string& name : GripNames()) {
-    EXPECT_EQ(CanonicalGripName(name), name);
+  ASSERT_EQ(hand::GripNames().size(), 9u);
+  for (const std::string& name : hand::GripNames()) {
+    EXPECT_EQ(hand::CanonicalGripName(name), name);
     std::string snake;
     for (char c : name) snake += c == ' ' ? '_' : static_cast<char>(std::tolower(c));
-    EXPECT_EQ(CanonicalGripName(snake), name) << snake;
+    EXPECT_EQ(hand::CanonicalGripName(snake), name) << snake;
     EXPECT_EQ(Parse(Lines({kPart, "grip: " + snake})).grip, name);
   }
-  EXPECT_EQ(CanonicalGripName("SPHERICAL-GRIP"), "Spherical Grip");
-  EXPECT_EQ(CanonicalGripName("prismatic_4f_pinch"), "Prismatic 4F Pinch");
-  EXPECT_EQ(CanonicalGripName("power grip"), "");
+  EXPECT_EQ(hand::CanonicalGripName("SPHERICAL-GRIP"), "Spherical Grip");
+  EXPECT_EQ(hand::CanonicalGripName("prismatic_4f_pinch"), "Prismatic 4F Pinch");
+  EXPECT_EQ(hand::CanonicalGripName("power grip"), "");
 }
 
 TEST(SceneGrip, AnUnknownGripIsAnErrorWithASuggestion) {
@@ -371,8 +371,8 @@ TEST(SceneGrip, AHandFileMayNameItsOwnGrips) {
   // only existence is checked here; the hand loader reads the file
   const SceneSpec s = Parse(Lines({kPart, "hand: {file: meshes/table.stl}", "grip: hook"}));
   EXPECT_EQ(s.grip, "hook");
-  EXPECT_EQ(s.hand.file, fs::weakly_canonical(kScenes + "/meshes/table.stl").string());
-  EXPECT_TRUE(s.hand.name.empty());
+  EXPECT_EQ(s.hand.choice.file, fs::weakly_canonical(kScenes + "/meshes/table.stl").string());
+  EXPECT_TRUE(s.hand.choice.name.empty());
 }
 
 TEST(ScenePlanning, RequiresAGripAndAnApproach) {
@@ -584,7 +584,7 @@ TEST(SceneFiles, RelativePathsResolveAgainstTheSceneFilesFolder) {
                                    "output: {dir: ../results}"}));
   const SceneSpec s = LoadScene((dir.path() / "parts/s.yaml").string());
   EXPECT_EQ(fs::path(s.part.mesh), fs::absolute(dir.path() / "parts/m/part.stl"));
-  EXPECT_EQ(fs::path(s.hand.file), fs::absolute(dir.path() / "parts/hand.yaml"));
+  EXPECT_EQ(fs::path(s.hand.choice.file), fs::absolute(dir.path() / "parts/hand.yaml"));
   EXPECT_EQ(fs::path(s.output.dir), fs::absolute(dir.path() / "results"));
   EXPECT_EQ(s.name, "s");
   EXPECT_EQ(s.file, (dir.path() / "parts/s.yaml").string());

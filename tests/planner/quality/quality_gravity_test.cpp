@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "planner/quality.h"
+#include "planner/quality/quality.h"
 #include "sim/error.h"
-#include "tests/planner/quality_test_util.h"
-#include "tests/planner/random_contacts.h"
+#include "tests/planner/quality/quality_test_util.h"
+#include "tests/planner/quality/random_contacts.h"
 
 namespace graspsim::planner {
 namespace {

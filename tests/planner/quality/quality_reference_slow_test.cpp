@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/quality.h"
-#include "tests/planner/random_contacts.h"
+#include "planner/quality/quality.h"
+#include "tests/planner/quality/random_contacts.h"
 
 namespace graspsim::planner {
 namespace {

@@ -12,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/contact.h"
-#include "planner/wrench_hull.h"
-#include "sim/triangle_mesh.h"
+#include "planner/quality/contact.h"
+#include "planner/quality/wrench_hull.h"
 
 namespace graspsim::planner {
 
@@ -48,15 +47,11 @@ struct QualityParams {
 QualityParams::TorqueScaleKind ParseTorqueScaleKind(const std::string& name);
 std::string ToString(QualityParams::TorqueScaleKind kind);
 
-/// Torque scale r (m) of a part mesh (any frame F, with p_FO the torque origin in that frame) for
-/// the chosen kind; throws InputError for an empty mesh or a part of zero size.
-double TorqueScale(const sim::TriangleMesh& mesh_F, const Eigen::Vector3d& p_FO,
+/// Torque scale r (m) of a part given by its vertices p_FV (any frame F, with p_FO the torque
+/// origin in that frame) for the chosen kind; throws InputError for no vertices or a part of
+/// zero size.
+double TorqueScale(const std::vector<Eigen::Vector3d>& p_FV, const Eigen::Vector3d& p_FO,
                    QualityParams::TorqueScaleKind kind);
-
-/// Centre of mass of the solid bounded by a closed mesh of uniform density (its frame, m); for a
-/// mesh enclosing no volume (open, flat) the area-weighted centroid of its surface. Throws
-/// InputError for a mesh with no area.
-Eigen::Vector3d MeshCentreOfMass(const sim::TriangleMesh& mesh_F);
 
 /// Throws InputError naming the field when mu < 0, edges < 3, torque_scale <= 0 or any value is
 /// not finite.

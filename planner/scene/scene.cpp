@@ -2,7 +2,7 @@
 // report "file:line: key.path: expected ... (was ...)". Every section lists its keys, so an
 // unknown key is an error (with a did-you-mean suggestion when one is close).
 
-#include "planner/scene.h"
+#include "planner/scene/scene.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "hand/hand_tables.h"
 #include "sim/error.h"
 
 namespace graspsim::planner {
@@ -504,7 +505,7 @@ std::vector<Pose> ReadAssemblyPath(const Context& ctx, const Value& v) {
 }
 
 const std::vector<std::string>& BuiltInHands() {
-  static const std::vector<std::string> k = {"human"};
+  static const std::vector<std::string> k = hand::BuiltInHandNames();
   return k;
 }
 
@@ -516,8 +517,8 @@ HandSpec ReadHand(const Context& ctx, const Value& v) {
     Fail(ctx, s.KeyLine("file"), v.path + ": give name (a built-in hand) or file, not both");
   }
   if (auto f = s.Get("file")) {
-    hand.file = ExistingFile(ctx, *f, "hand file");
-    hand.name.clear();
+    hand.choice.file = ExistingFile(ctx, *f, "hand file");
+    hand.choice.name.clear();
   } else if (auto n = s.Get("name")) {
     const std::string name = String(ctx, *n);
     if (std::find(BuiltInHands().begin(), BuiltInHands().end(), name) == BuiltInHands().end()) {
@@ -525,38 +526,39 @@ HandSpec ReadHand(const Context& ctx, const Value& v) {
            n->path + ": unknown built-in hand \"" + name + "\"" + DidYouMean(name, BuiltInHands()) +
                " (expected " + JoinQuoted(BuiltInHands()) + ", or use file: for a hand file)");
     }
-    hand.name = name;
+    hand.choice.name = name;
   }
   if (auto side = s.Get("side")) {
-    hand.left = Choice<bool>(ctx, *side, {{"right", false}, {"left", true}});
+    hand.choice.side = Choice<hand::Side>(ctx, *side, {{"right", hand::Side::kRight}, {"left", hand::Side::kLeft}});
   }
   if (auto size = s.Get("size")) {
     if (size->node.IsScalar()) {
       std::vector<std::string> names;
-      for (const auto& p : HandSizePercentiles()) names.push_back(p.name);
+      for (const auto& p : hand::HandSizePercentiles()) names.push_back(p.name);
       const std::string name = size->node.Scalar();
-      auto it = std::find_if(HandSizePercentiles().begin(), HandSizePercentiles().end(),
-                             [&](const HandSizePercentile& p) { return name == p.name; });
-      if (it == HandSizePercentiles().end()) {
+      const auto& table = hand::HandSizePercentiles();
+      auto it = std::find_if(table.begin(), table.end(),
+                             [&](const hand::HandSizePercentile& p) { return name == p.name; });
+      if (it == table.end()) {
         Fail(ctx, size->line,
              size->path + ": expected a percentile name (" + JoinQuoted(names) +
                  ") or a mapping with hand_length_mm and hand_breadth_mm (was " +
                  Describe(size->node) + ")" + DidYouMean(name, names));
       }
       hand.percentile = name;
-      hand.hand_length = it->hand_length;
-      hand.hand_breadth = it->hand_breadth;
+      hand.choice.length_m = it->hand_length;
+      hand.choice.breadth_m = it->hand_breadth;
     } else {
       const Section z(ctx, *size, {"hand_length_mm", "hand_breadth_mm"});
       if (!z.Has("hand_length_mm") && !z.Has("hand_breadth_mm")) {
         Fail(ctx, size->line, size->path + ": expected hand_length_mm and/or hand_breadth_mm");
       }
       if (auto l = z.Get("hand_length_mm")) {
-        hand.hand_length =
+        hand.choice.length_m =
             kMm * NumberIn(ctx, *l, 100, 300, false, false, "a hand length in mm in [100, 300]");
       }
       if (auto b = z.Get("hand_breadth_mm")) {
-        hand.hand_breadth =
+        hand.choice.breadth_m =
             kMm * NumberIn(ctx, *b, 40, 150, false, false, "a hand breadth in mm in [40, 150]");
       }
     }
@@ -598,11 +600,13 @@ ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
   return a;
 }
 
-PlannerSpec ReadPlanner(const Context& ctx, const Value& v) {
+PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"seed", "time_s", "grasps", "threads", "rank_by", "max_samples",
                            "contact_tolerance_mm", "approach_step_mm", "standoff_mm",
                            "reference"});
-  PlannerSpec p;
+  PlanSettings p;
+  p.threads = 0;
+  double approach_step = 2e-3;
   if (auto x = s.Get("seed")) {
     // accept the full unsigned 64-bit range
     std::string str = x->node.IsScalar() ? x->node.Scalar() : "";
@@ -617,21 +621,24 @@ PlannerSpec ReadPlanner(const Context& ctx, const Value& v) {
   if (auto x = s.Get("grasps")) p.grasps = PositiveInt(ctx, *x);
   if (auto x = s.Get("threads")) p.threads = PositiveInt(ctx, *x, 1024);
   if (auto x = s.Get("rank_by")) {
-    p.rank_by = Choice<PlannerSpec::RankBy>(
-        ctx, *x, {{"epsilon", PlannerSpec::RankBy::kEpsilon}, {"volume", PlannerSpec::RankBy::kVolume}});
+    p.rank_by = Choice<RankBy>(ctx, *x, {{"epsilon", RankBy::kEpsilon}, {"volume", RankBy::kVolume}});
   }
   if (auto x = s.Get("max_samples")) p.max_samples = PositiveInt(ctx, *x);
   if (auto x = s.Get("contact_tolerance_mm")) {
     p.contact_tolerance = kMm * NumberIn(ctx, *x, 0, 10, true, false, "a tolerance in mm in (0, 10]");
   }
   if (auto x = s.Get("approach_step_mm")) {
-    p.approach_step = kMm * NumberIn(ctx, *x, 0, 100, true, false, "a step in mm in (0, 100]");
+    approach_step = kMm * NumberIn(ctx, *x, 0, 100, true, false, "a step in mm in (0, 100]");
   }
   if (auto x = s.Get("standoff_mm")) {
     p.standoff = kMm * NumberIn(ctx, *x, 0, 2000, true, false, "a distance in mm in (0, 2000]");
   }
-  if (auto x = s.Get("reference")) p.reference = Bool(ctx, *x);
+  if (auto x = s.Get("reference")) {
+    p.query_mode = Bool(ctx, *x) ? sim::QueryMode::kReference : sim::QueryMode::kFast;
+  }
   if (!p.time_s && !p.grasps) p.grasps = 200;
+  // the step must exceed the bisection tolerance
+  p.step = std::max(approach_step, 2 * p.contact_tolerance);
   return p;
 }
 
@@ -646,11 +653,9 @@ QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<
     q.edges = static_cast<int>(Integer(ctx, *x, 3, 64, "an integer number of edges in [3, 64]"));
   }
   if (auto x = s.Get("torque_scale")) {
-    q.torque_scale = Choice<QualitySpec::TorqueScale>(
-        ctx, *x,
-        {{"r_max", QualitySpec::TorqueScale::kRMax},
-         {"one", QualitySpec::TorqueScale::kOne},
-         {"half_bbox", QualitySpec::TorqueScale::kHalfBbox}});
+    using Kind = QualityParams::TorqueScaleKind;
+    q.torque_scale = Choice<Kind>(
+        ctx, *x, {{"r_max", Kind::kRmax}, {"one", Kind::kOne}, {"half_bbox", Kind::kHalfBbox}});
   }
   if (auto x = s.Get("torque_origin")) {
     if (x->node.IsScalar()) {
@@ -670,38 +675,39 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   if (auto x = s.Get("enabled")) k.enabled = Bool(ctx, *x);
   if (auto x = s.Get("top")) k.top = PositiveInt(ctx, *x);
   if (auto x = s.Get("duration_s")) {
-    k.duration_s = NumberIn(ctx, *x, 0, 600, true, false, "a duration in seconds in (0, 600]");
+    k.params.duration_s = NumberIn(ctx, *x, 0, 600, true, false, "a duration in seconds in (0, 600]");
   }
   if (auto x = s.Get("oscillation_s")) {
-    k.oscillation_s = NumberIn(ctx, *x, 0, 600, false, false, "a duration in seconds in [0, 600]");
+    k.params.oscillation_s = NumberIn(ctx, *x, 0, 600, false, false, "a duration in seconds in [0, 600]");
   }
   if (auto x = s.Get("gravity_m_s2")) {
-    k.gravity = NumberIn(ctx, *x, 0, 1000, false, false, "an acceleration in m/s^2 in [0, 1000]");
+    k.params.gravity = NumberIn(ctx, *x, 0, 1000, false, false, "an acceleration in m/s^2 in [0, 1000]");
   }
   if (auto x = s.Get("amplitude_m_s2")) {
-    k.amplitude = NumberIn(ctx, *x, 0, 1000, false, false, "an acceleration in m/s^2 in [0, 1000]");
+    k.params.amplitude = NumberIn(ctx, *x, 0, 1000, false, false, "an acceleration in m/s^2 in [0, 1000]");
   }
   if (auto x = s.Get("frequency_hz")) {
-    k.frequency_hz = NumberIn(ctx, *x, 0, 100, true, false, "a frequency in Hz in (0, 100]");
+    k.params.frequency_hz = NumberIn(ctx, *x, 0, 100, true, false, "a frequency in Hz in (0, 100]");
   }
-  if (auto x = s.Get("slip_mm")) k.slip = kMm * Positive(ctx, *x, " of mm");
+  if (auto x = s.Get("slip_mm")) k.params.slip_m = kMm * Positive(ctx, *x, " of mm");
   if (auto x = s.Get("slip_deg")) {
-    k.slip_angle = kDegToRad * NumberIn(ctx, *x, 0, 180, true, false, "an angle in (0, 180] degrees");
+    k.params.slip_angle_rad = kDegToRad * NumberIn(ctx, *x, 0, 180, true, false, "an angle in (0, 180] degrees");
   }
-  if (auto x = s.Get("max_finger_force_n")) k.max_finger_force_n = Positive(ctx, *x, " of newtons");
+  if (auto x = s.Get("max_finger_force_n")) k.params.max_finger_force_n = Positive(ctx, *x, " of newtons");
   if (auto x = s.Get("timestep_s")) {
-    k.timestep_s = NumberIn(ctx, *x, 0, 0.1, true, false, "a time step in seconds in (0, 0.1]");
+    k.params.timestep_s = NumberIn(ctx, *x, 0, 0.1, true, false, "a time step in seconds in (0, 0.1]");
   }
   return k;
 }
 
 ColorSpec ReadColor(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"method", "red_mm", "blue_mm", "max_range_mm", "cone_deg", "rays",
-                           "suggestions"});
+                           "suggestions", "max_edge_mm"});
   ColorSpec c;
   if (auto x = s.Get("method")) {
-    c.method = Choice<ColorSpec::Method>(
-        ctx, *x, {{"psd", ColorSpec::Method::kPsd}, {"clearance", ColorSpec::Method::kClearance}});
+    c.params.method = Choice<sim::FeasibilityMethod>(
+        ctx, *x, {{"psd", sim::FeasibilityMethod::kPointwiseShortestDistance},
+                  {"clearance", sim::FeasibilityMethod::kEnvironmentClearance}});
   }
   if (auto x = s.Get("red_mm")) {
     c.red = kMm * NumberIn(ctx, *x, 0, 1e6, false, false, "a distance in mm of at least 0");
@@ -712,17 +718,28 @@ ColorSpec ReadColor(const Context& ctx, const Value& v) {
          v.path + ": blue_mm must be larger than red_mm (were " + std::to_string(c.blue / kMm) +
              " and " + std::to_string(c.red / kMm) + ")");
   }
-  if (auto x = s.Get("max_range_mm")) c.max_range = kMm * Positive(ctx, *x, " of mm");
-  if (c.max_range < c.blue) {
+  if (auto x = s.Get("max_range_mm")) c.params.range = kMm * Positive(ctx, *x, " of mm");
+  if (c.params.range < c.blue) {
     Fail(ctx, s.KeyLine(s.Has("max_range_mm") ? "max_range_mm" : "blue_mm"),
          v.path + ": max_range_mm must be at least blue_mm (were " +
-             std::to_string(c.max_range / kMm) + " and " + std::to_string(c.blue / kMm) + ")");
+             std::to_string(c.params.range / kMm) + " and " + std::to_string(c.blue / kMm) + ")");
   }
   if (auto x = s.Get("cone_deg")) {
-    c.cone = kDegToRad * NumberIn(ctx, *x, 0, 89, false, false, "an angle in [0, 89] degrees");
+    c.params.cone_half_angle =
+        kDegToRad * NumberIn(ctx, *x, 0, 89, false, false, "an angle in [0, 89] degrees");
   }
-  c.rays = c.cone > 0 ? 16 : 1;
-  if (auto x = s.Get("rays")) c.rays = PositiveInt(ctx, *x, 4096);
+  const bool cone = c.params.cone_half_angle > 0;
+  c.rays = cone ? 16 : 1;
+  if (auto x = s.Get("rays")) {
+    c.rays = PositiveInt(ctx, *x, 4096);
+    if (cone && c.rays < 4) {
+      Expected(ctx, *x, "at least 4 rays for a cone (the normal and at least 3 on the rim)");
+    }
+  }
+  c.params.cone_rays = cone ? c.rays - 1 : 0;  // rays counts the central one too
+  if (auto x = s.Get("max_edge_mm")) {
+    c.max_edge = kMm * NumberIn(ctx, *x, 0, 1e6, false, false, "a length in mm of at least 0");
+  }
   if (auto x = s.Get("suggestions")) {
     c.suggestions = static_cast<int>(Integer(ctx, *x, 0, 100, "an integer in [0, 100]"));
   }
@@ -739,19 +756,20 @@ RenderSpec ReadRender(const Context& ctx, const Value& v) {
     r.height = static_cast<int>(Integer(ctx, Item(*x, 1), 16, 8192, "a height in pixels in [16, 8192]"));
   }
   if (auto x = s.Get("view")) {
-    r.view = Choice<RenderSpec::View>(ctx, *x,
-                                      {{"approach", RenderSpec::View::kApproach},
-                                       {"iso", RenderSpec::View::kIso},
-                                       {"front", RenderSpec::View::kFront},
-                                       {"side", RenderSpec::View::kSide},
-                                       {"top", RenderSpec::View::kTop}});
+    r.view = Choice<sim::View>(ctx, *x,
+                               {{"approach", sim::View::kApproach},
+                                {"iso", sim::View::kIso},
+                                {"front", sim::View::kFront},
+                                {"side", sim::View::kSide},
+                                {"top", sim::View::kTop}});
   }
   if (auto x = s.Get("supersample")) {
     r.supersample = static_cast<int>(Integer(ctx, *x, 1, 4, "an integer in [1, 4]"));
   }
   if (auto x = s.Get("camera")) {
     const Section c(ctx, *x, {"eye", "target", "up", "fov_deg"});
-    RenderSpec::Camera cam;
+    sim::Camera cam;
+    cam.fov_y_deg = 35;
     cam.eye = Point(ctx, c.Require("eye"));
     cam.target = Point(ctx, c.Require("target"));
     if ((cam.eye - cam.target).norm() < 1e-9) {
@@ -764,7 +782,7 @@ RenderSpec ReadRender(const Context& ctx, const Value& v) {
       }
     }
     if (auto f = c.Get("fov_deg")) {
-      cam.fov = kDegToRad * NumberIn(ctx, *f, 1, 179, false, false, "an angle in [1, 179] degrees");
+      cam.fov_y_deg = NumberIn(ctx, *f, 1, 179, false, false, "an angle in [1, 179] degrees");
     }
     r.camera = cam;
   }
@@ -816,36 +834,9 @@ const char* UnitName(LengthUnit unit) {
   return "m";
 }
 
-const std::vector<HandSizePercentile>& HandSizePercentiles() {
-  // ANSUR II (Gordon et al. 2014, the 2012 survey of US Army personnel, NATICK/TR-15/007):
-  // hand length (wrist crease to middle fingertip) and hand breadth (across the metacarpal
-  // heads), 5th/50th/95th percentiles rounded to the millimetre; the same source and figures as
-  // the built-in hand (hand/data/human_hand.yaml), whose own size is p50_male.
-  static const std::vector<HandSizePercentile> k = {
-      {"p5_female", 0.166, 0.072}, {"p50_female", 0.180, 0.078}, {"p95_female", 0.194, 0.085},
-      {"p5_male", 0.180, 0.082},   {"p50_male", 0.194, 0.089},   {"p95_male", 0.208, 0.096}};
-  return k;
-}
-
 Eigen::Vector3d TiltApproach(const Eigen::Vector3d& d_P, const Eigen::Vector2d& tilt) {
   return Eigen::AngleAxisd(tilt(1), Eigen::Vector3d::UnitY()) *
          (Eigen::AngleAxisd(tilt(0), Eigen::Vector3d::UnitX()) * d_P);
-}
-
-const std::vector<std::string>& GripNames() {
-  static const std::vector<std::string> k = {
-      "Chuck Grip",        "Closed Hand",        "Cylindrical Power Grip",
-      "Diagonal Power Grip", "Lateral Pinch",    "Parallel Extension",
-      "Prismatic 4F Pinch", "Spherical Grip",    "Tip Pinch"};
-  return k;
-}
-
-std::string CanonicalGripName(const std::string& name) {
-  const std::string n = Normalised(name);
-  for (const std::string& g : GripNames()) {
-    if (Normalised(g) == n) return g;
-  }
-  return "";
 }
 
 SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_messages,
@@ -891,15 +882,15 @@ SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_m
   if (auto x = s.Get("hand")) scene.hand = ReadHand(ctx, *x);
   if (auto x = s.Get("grip")) {
     const std::string given = String(ctx, *x);
-    scene.grip = CanonicalGripName(given);
+    scene.grip = hand::CanonicalGripName(given);
     scene.grip_line = x->line;
     if (scene.grip.empty()) {
-      if (!scene.hand.file.empty()) {
+      if (!scene.hand.choice.file.empty()) {
         scene.grip = given;  // a hand file may define its own grips; the hand loader checks
       } else {
         Fail(ctx, x->line,
-             "grip: unknown grip type \"" + given + "\"" + DidYouMean(given, GripNames()) +
-                 " (expected one of " + JoinQuoted(GripNames()) + ")");
+             "grip: unknown grip type \"" + given + "\"" + DidYouMean(given, hand::GripNames()) +
+                 " (expected one of " + JoinQuoted(hand::GripNames()) + ")");
       }
     }
   }
@@ -933,7 +924,7 @@ void RequireForPlanning(const SceneSpec& scene) {
   if (scene.grip.empty()) {
     Fail(scene.file, 0,
                      "missing required key \"grip\" for planning (one of " +
-                         JoinQuoted(GripNames()) + ")");
+                         JoinQuoted(hand::GripNames()) + ")");
   }
   if (!scene.approach) {
     Fail(scene.file, 0,

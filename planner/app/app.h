@@ -1,0 +1,182 @@
+#pragma once
+// One library call per command, shared by every front end (the CLI, `serve`, `batch`, Python):
+// each takes a scene (planner/scene/scene.h) and plain options and returns plain values; the
+// ones named ...Files also write the command's files (atomically). A front end parses its input,
+// calls one of these and prints or serves the result; it never repeats a pipeline.
+//
+//   app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);     // the one mesh recipe
+//   app::PlannedScene plan = app::PlanScene(scene, meshes, {});   // sample, approach, close, score
+//   app::WritePlanFiles(plan, "out/cylinder");                    // grasps.json, csv, PNGs
+//
+// Threads: every call runs at most `threads` worker threads (0 = all cores), mesh preparation
+// included; results never depend on the count.
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hand/hand_model.h"
+#include "planner/plan.h"
+#include "planner/results.h"
+#include "planner/scene/scene.h"
+#include "planner/shake/shake.h"
+#include "sim/feasibility.h"
+#include "sim/image.h"
+#include "sim/mesh_report.h"
+
+namespace graspsim::app {
+
+/// Runs f with at most `threads` worker threads for every parallel loop inside it (0 = all
+/// cores): a oneTBB arena, so library loops (mesh orientation, colouring, planning) obey it.
+void WithThreads(int threads, const std::function<void()>& f);
+
+/// The number of threads `threads` means: itself when > 0, else the hardware's.
+int ThreadCount(int threads);
+
+// ---- meshes -----------------------------------------------------------------------------------
+
+/// One mesh file of a scene and the outcome of the one preparation recipe (load scaled to
+/// metres, weld and repair, orient outward by visibility, analyse): a report, or the load error.
+struct MeshCheck {
+  std::string role;    ///< "part", "obstacle" or "mesh"
+  std::string name;    ///< obstacle name; empty otherwise
+  std::string path;
+  std::string unit;    ///< unit name of the file's coordinates ("m", "mm", ...)
+  double scale = 1;    ///< metres per file unit
+  std::optional<sim::PreparedMesh> prepared;
+  std::string error;   ///< the load error when prepared is empty
+  bool usable() const { return prepared && prepared->report.usable(); }
+};
+
+/// Prepares one mesh file; a load error is kept as the check's error (never thrown).
+MeshCheck CheckMeshFile(const std::string& role, const std::string& name, const std::string& path,
+                        double scale);
+
+/// Every mesh of a scene: the part first, then the obstacles in file order.
+std::vector<MeshCheck> CheckSceneMeshes(const planner::SceneSpec& scene);
+
+/// An obstacle, prepared, at its scene pose X_WB.
+struct PreparedObstacle {
+  std::string name;
+  sim::TriangleMesh mesh_B;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+};
+
+/// The scene's meshes after the one recipe: the part in its own frame P, the obstacles in theirs.
+struct SceneMeshes {
+  sim::TriangleMesh part_P;
+  sim::MeshReport part_report;
+  std::vector<PreparedObstacle> obstacles;
+};
+
+/// CheckSceneMeshes, then throws InputError naming the file (and the scene line of an
+/// obstacle) when a mesh cannot be read or has no usable triangle.
+SceneMeshes PrepareSceneMeshes(const planner::SceneSpec& scene);
+
+/// The scene's hand: built in or from a file, on the scene's side, scaled to its size.
+hand::HandModel SceneHand(const planner::SceneSpec& scene);
+
+// ---- colour -----------------------------------------------------------------------------------
+
+/// The feasibility colouring of a scene's part (paper's Pointwise Shortest Distance or
+/// Environment Clearance over the assembly path) and the approach points it suggests.
+struct ColorResult {
+  sim::FeasibilityMethod method;
+  sim::TriangleMesh part_P;                  ///< the part as coloured (edges refined)
+  std::vector<Eigen::Vector3d> n_P;          ///< outward vertex normals
+  std::vector<double> values;                ///< per vertex (m); NaN where no normal
+  std::vector<sim::ApproachSuggestion> suggestions;  ///< best first
+  int mesh_vertices = 0;                     ///< vertices before refinement
+  int obstacle_triangles = 0;
+  int path_poses = 1;
+};
+
+/// Colours the part with the scene's color settings (method overridden when given).
+ColorResult ColorScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                       std::optional<sim::FeasibilityMethod> method = std::nullopt);
+
+/// ColorScene, then color_<method>.ply, .csv, .png (when png) and suggestions.json into dir.
+/// Returns the paths written.
+std::vector<std::string> WriteColorFiles(const planner::SceneSpec& scene,
+                                         const SceneMeshes& meshes, const ColorResult& color,
+                                         const std::string& dir, bool png);
+
+/// The approach of a scene as the planner takes it: the scene's point, or suggestion N of the
+/// colouring (the same suggestions `graspsim color` writes). Throws InputError naming the scene
+/// line when the scene has no approach or suggestion N does not exist.
+planner::ApproachRequest SceneApproach(const planner::SceneSpec& scene, const SceneMeshes& meshes);
+
+// ---- plan -------------------------------------------------------------------------------------
+
+/// A planning run's request built from the scene (meshes, world poses, quality parameters), its
+/// hand, and the ranked result.
+struct PlannedScene {
+  planner::SceneSpec scene;
+  planner::PlanRequest request;
+  hand::HandModel hand;
+  planner::PlanResult result;
+};
+
+/// The request for a scene: throws InputError "file:line: ..." when the scene lacks a grip or an
+/// approach, names a grip the hand does not have, or its meshes are unusable.
+planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                      const hand::HandModel& hand);
+
+/// Plans the scene (ScenePlanRequest, then planner::Plan), then shakes the best
+/// scene.shake.top usable grasps when scene.shake.enabled. progress as planner::Plan.
+PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                       const planner::PlanProgress& progress = {});
+
+/// Writes grasps.json, grasps.csv (output.csv) and the pictures of the best output.top grasps
+/// (output.png) into dir, creating it. Returns the paths written, grasps.json first.
+std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::string& dir);
+
+/// The output folder of a scene: `given` if not empty, else output.dir, else out/<scene name>.
+std::string OutputDir(const planner::SceneSpec& scene, const std::string& given = "");
+
+// ---- render -----------------------------------------------------------------------------------
+
+/// What `graspsim render` drew.
+struct SceneImage {
+  sim::Image image;
+  std::string view;        ///< e.g. "approach view" or "scene camera"
+  bool arrow = false;      ///< the approach arrow is drawn
+  bool hand = false;       ///< the open hand at the start of its approach is drawn
+  std::vector<std::string> notes;  ///< why something was left out
+};
+
+/// Draws the scene: the part, see-through obstacles, the approach arrow at the snapped point and
+/// the open hand where the planner starts its approach. view: empty = the scene's render.camera
+/// or render.view; size (w, h) and supersample 0 = the scene's.
+SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                       const std::string& view = "", int width = 0, int height = 0,
+                       int supersample = 0);
+
+// ---- shake ------------------------------------------------------------------------------------
+
+/// A grasps.json with its scene, read back for the shake test.
+struct PlanFile {
+  std::string path;
+  std::string scene_path;
+  planner::SceneSpec scene;
+  std::vector<planner::GraspResult> grasps;  ///< as ranked in the file
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+};
+
+/// Reads a grasps.json and its scene (`scene_path` when given, else the one the file records,
+/// as given or beside the file). Throws InputError naming the file and element.
+PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path = "");
+
+/// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake. Returns
+/// the indices (into grasps) of the grasps shaken.
+std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WO,
+                             std::vector<planner::GraspResult>& grasps, int top);
+
+/// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,
+/// everything else in the file unchanged).
+void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken);
+
+}  // namespace graspsim::app

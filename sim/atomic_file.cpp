@@ -1,0 +1,92 @@
+#include "sim/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "sim/error.h"
+
+namespace graspsim::sim {
+namespace {
+
+// "path: what" (built with += : GCC 12 warns falsely about "literal" + std::string&&).
+InputError FileError(const std::string& path, const std::string& what) {
+  std::string message = path;
+  message += ": ";
+  message += what;
+  return InputError(message);
+}
+
+// removes the temporary unless released
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
+  ~TemporaryFile() {
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+  void Release() { path_.clear(); }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, const std::string& contents) {
+  const std::filesystem::path target(path);
+  if (target.filename().empty()) {
+    throw FileError(path, "cannot write (was a folder name, expected a file name)");
+  }
+  // O_EXCL makes the temporary's name ours alone; mode 0666 lets the umask decide as usual
+  static std::atomic<unsigned> counter{0};
+  std::string temp_name;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    std::string name(".");
+    name += target.filename().string();
+    name += '.';
+    name += std::to_string(::getpid());
+    name += '.';
+    name += std::to_string(counter++);
+    name += ".tmp";
+    temp_name = (target.parent_path() / name).string();
+    fd = ::open(temp_name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) {
+    const std::string folder =
+        target.parent_path().empty() ? std::string(".") : target.parent_path().string();
+    throw FileError(path, "cannot write (" + std::string(std::strerror(errno)) + " in folder " +
+                              folder + ", expected an existing writable folder)");
+  }
+  TemporaryFile guard(temp_name);
+  const char* data = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "nothing written";
+      ::close(fd);
+      throw FileError(path, "cannot write (" + reason + ", expected space on the device)");
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_errno = errno;
+  if (::close(fd) != 0 || !synced) {
+    throw FileError(path, "cannot write (" + std::string(std::strerror(synced ? errno : sync_errno)) +
+                              ", expected space on the device)");
+  }
+  if (std::rename(temp_name.c_str(), path.c_str()) != 0) {
+    throw FileError(path, "cannot replace the file (" + std::string(std::strerror(errno)) + ")");
+  }
+  guard.Release();
+}
+
+}  // namespace graspsim::sim

@@ -1,0 +1,1 @@
+// The precompiled headers shared by every test executable live in this library.
