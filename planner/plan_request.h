@@ -11,6 +11,7 @@
 
 #include "planner/approach.h"
 #include "planner/quality/quality.h"
+#include "planner/quality/task_quality.h"
 #include "sim/collision_world.h"
 #include "sim/triangle_mesh.h"
 
@@ -23,9 +24,23 @@ struct PlanObstacle {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
 };
 
-/// Which measure orders the grasps (the paper: epsilon, or volume for parts too large for one
-/// hand).
-enum class RankBy { kEpsilon, kVolume };
+/// Which measure orders the usable grasps (ties broken by epsilon, then by id):
+///   kEpsilon  the paper's epsilon (largest wrench ball inside the hull);
+///   kVolume   hull volume (the paper, for parts too large for one hand);
+///   kNatural  human-likeness (planner/natural.h): prefer it when a person will perform the grasp
+///             (ergonomics, digital human studies) or when epsilon favours fingertip grasps;
+///   kTask     the task quality (planner/quality/task_quality.h): the task wrench scale when the
+///             request has task wrenches, else the gravity load along the assembly path.
+enum class RankBy { kEpsilon, kVolume, kNatural, kTask };
+
+/// How the hand approaches the part.
+enum class ApproachMode {
+  /// Until the GCP reaches the part surface or any link touches the part (the paper).
+  kFirstContact,
+  /// Power grips: on until the palm touches the part, fingers that meet the part first yielding
+  /// (opening within their joint limits) as a compliant hand does; other grips as kFirstContact.
+  kSeatPalm,
+};
 
 struct PlanSettings {
   std::uint64_t seed = 1;             ///< sample i draws from SampleSeed(seed, i)
@@ -44,6 +59,12 @@ struct PlanSettings {
   /// m: largest motion of any hand point between two collision checks once the hand is near the
   /// part or an obstacle (below any link's radius, so no link passes through a surface)
   double step = 3e-3;
+  ApproachMode approach_mode = ApproachMode::kSeatPalm;
+  /// m: grasps closer than this (planner/grouping.h) are one group
+  double group_distance = 0.04;
+  /// Stop after the first `diagnose_after` samples when all of them are rejected for one reason
+  /// (0: never).
+  int diagnose_after = 500;
   /// m: the GCP starts this far before the snapped point along the approach line (farther when
   /// the open hand would otherwise reach the part)
   double standoff = 0.05;
@@ -63,6 +84,11 @@ struct PlanRequest {
   std::string grip;                   ///< name of a grip of the hand model
   ApproachRequest approach;           ///< world frame
   PlanSettings settings;
+  /// Gravity (m/s^2, world frame): the task quality's weight along the assembly path.
+  Eigen::Vector3d gravity_W{0, 0, -9.81};
+  /// Task wrench set (force N, torque N m about quality.torque_origin), world frame at the grasp
+  /// pose; empty: no task wrench figure.
+  std::vector<TaskWrench> task_wrenches;
   /// Friction cone and torque model; torque_origin in the world frame (m), usually the centre
   /// of mass X_WO * p_OCm.
   QualityParams quality;

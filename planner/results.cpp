@@ -22,10 +22,6 @@ using nlohmann::json;
 
 json Vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-double RankValue(const GraspResult& g, RankBy rank_by) {
-  return rank_by == RankBy::kVolume ? g.volume : g.epsilon;
-}
-
 // the reason without its details: "collides with obstacle wall at path pose 3" -> counted under
 // "collides with obstacle"; "not force closure: rank 5 < 6" -> "not force closure"
 std::string ReasonCategory(const std::string& reason) {
@@ -79,6 +75,21 @@ struct Reader {
   }
 };
 
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(); }
+
+json NaturalJson(const Naturalness& n) {
+  return {{"score", n.score},         {"palm", Optional(n.palm)},   {"wrap", Optional(n.wrap)},
+          {"opposition", n.opposition}, {"comfort", n.comfort},     {"closure", n.closure}};
+}
+
+json TaskJson(const TaskQuality& t) {
+  return {{"gravity_load", Optional(t.gravity_load)},
+          {"worst_pose", t.worst_pose},
+          {"wrench_scale", Optional(t.wrench_scale)}};
+}
+
+std::string CsvOptional(const std::optional<double>& v) { return v ? Num(*v) : std::string(); }
+
 }  // namespace
 
 Eigen::Isometry3d GraspResult::X_WH() const {
@@ -88,11 +99,41 @@ Eigen::Isometry3d GraspResult::X_WH() const {
   return X;
 }
 
+double RankValue(const GraspResult& g, RankBy rank_by) {
+  switch (rank_by) {
+    case RankBy::kVolume: return g.volume;
+    case RankBy::kNatural: return g.natural ? g.natural->score : 0.0;
+    case RankBy::kTask:
+      if (!g.task) return 0.0;
+      if (g.task->wrench_scale) return *g.task->wrench_scale;
+      return g.task->gravity_load ? *g.task->gravity_load : 0.0;
+    case RankBy::kEpsilon: break;
+  }
+  return g.epsilon;
+}
+
+RankBy ParseRankBy(const std::string& name) {
+  for (RankBy r : {RankBy::kEpsilon, RankBy::kVolume, RankBy::kNatural, RankBy::kTask})
+    if (ToString(r) == name) return r;
+  throw InputError("rank_by: expected epsilon, volume, natural or task (was '" + name + "')");
+}
+
+std::string ToString(RankBy rank_by) {
+  switch (rank_by) {
+    case RankBy::kVolume: return "volume";
+    case RankBy::kNatural: return "natural";
+    case RankBy::kTask: return "task";
+    case RankBy::kEpsilon: break;
+  }
+  return "epsilon";
+}
+
 void RankGrasps(std::vector<GraspResult>& grasps, RankBy rank_by) {
   std::sort(grasps.begin(), grasps.end(), [rank_by](const GraspResult& a, const GraspResult& b) {
     if (a.usable() != b.usable()) return a.usable();
     const double va = RankValue(a, rank_by), vb = RankValue(b, rank_by);
     if (va != vb) return va > vb;
+    if (a.epsilon != b.epsilon) return a.epsilon > b.epsilon;
     return a.id < b.id;
   });
 }
@@ -107,6 +148,7 @@ PlanSummary Summarize(const std::vector<GraspResult>& grasps) {
       if (!s.best_epsilon || g.epsilon > *s.best_epsilon) s.best_epsilon = g.epsilon;
       if (g.volume_computed && (!s.best_volume || g.volume > *s.best_volume))
         s.best_volume = g.volume;
+      s.groups = std::max(s.groups, g.group);
     } else {
       ++s.rejections[ReasonCategory(g.rejection)];
     }
@@ -131,6 +173,7 @@ std::string FormatSummary(const PlanSummary& s) {
   if (s.best_epsilon) out << "best epsilon:   " << *s.best_epsilon << "\n";
   else out << "best epsilon:   none (no usable grasp)\n";
   if (s.best_volume) out << "best volume:    " << *s.best_volume << "\n";
+  if (s.groups) out << "distinct:       " << s.groups << " groups of usable grasps\n";
   if (!s.rejections.empty()) {
     out << "rejected:\n";
     std::vector<std::pair<std::string, int>> r(s.rejections.begin(), s.rejections.end());
@@ -138,6 +181,7 @@ std::string FormatSummary(const PlanSummary& s) {
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     for (const auto& [reason, n] : r) out << "  " << std::setw(6) << n << "  " << reason << "\n";
   }
+  if (!s.diagnosis.empty()) out << "stopped early:  " << s.diagnosis << "\n";
   return out.str();
 }
 
@@ -150,7 +194,10 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
   doc["dof_names"] = info.dof_names;
   const PlanSettings& st = info.settings;
   doc["settings"] = {{"seed", st.seed},
-                     {"rank_by", st.rank_by == RankBy::kVolume ? "volume" : "epsilon"},
+                     {"rank_by", ToString(st.rank_by)},
+                     {"approach_mode",
+                      st.approach_mode == ApproachMode::kSeatPalm ? "seat_palm" : "first_contact"},
+                     {"group_distance", st.group_distance},
                      {"query_mode", st.query_mode == sim::QueryMode::kReference ? "reference" : "fast"},
                      {"contact_tolerance", st.contact_tolerance},
                      {"compute_volume", st.compute_volume},
@@ -171,7 +218,9 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                     {"usable", summary.usable},
                     {"rejections", rej},
                     {"best_epsilon", summary.best_epsilon ? json(*summary.best_epsilon) : json()},
-                    {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()}};
+                    {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()},
+                    {"groups", summary.groups},
+                    {"diagnosis", summary.diagnosis.empty() ? json() : json(summary.diagnosis)}};
   json list = json::array();
   int rank = 0;
   for (const GraspResult& g : grasps) {
@@ -198,6 +247,11 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["force_closure"] = g.force_closure;
     j["rejection"] = g.usable() ? json() : json(g.rejection);
     j["approach_distance"] = g.approach_distance;
+    j["palm_gap"] = g.palm_gap;
+    j["group"] = g.group;
+    j["group_size"] = g.group_size;
+    j["natural"] = g.natural ? NaturalJson(*g.natural) : json();
+    j["task"] = g.task ? TaskJson(*g.task) : json();
     if (g.shake) {
       j["shake"] = {{"passed", g.shake->passed},
                     {"slip_m", g.shake->slip_m},
@@ -216,7 +270,8 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
 std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
   std::ostringstream out;
   out << "rank,id,usable,force_closure,epsilon,volume,contacts,rejection,roll_rad,"
-         "px,py,pz,qw,qx,qy,qz,sample_seed\n";
+         "px,py,pz,qw,qx,qy,qz,sample_seed,group,group_size,natural,palm,wrap,opposition,"
+         "comfort,closure,palm_gap,gravity_load,wrench_scale\n";
   int rank = 0;
   for (const GraspResult& g : grasps) {
     const Eigen::Quaterniond q = g.q_WH.normalized();
@@ -224,7 +279,19 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
         << "," << Num(g.epsilon) << "," << (g.volume_computed ? Num(g.volume) : "") << "," << g.contacts.size() << ","
         << Csv(g.rejection) << "," << Num(g.roll) << "," << Num(g.p_WH.x()) << ","
         << Num(g.p_WH.y()) << "," << Num(g.p_WH.z()) << "," << Num(q.w()) << "," << Num(q.x())
-        << "," << Num(q.y()) << "," << Num(q.z()) << "," << g.sample_seed << "\n";
+        << "," << Num(q.y()) << "," << Num(q.z()) << "," << g.sample_seed << "," << g.group
+        << "," << g.group_size << ",";
+    if (g.natural) {
+      out << Num(g.natural->score) << "," << CsvOptional(g.natural->palm) << ","
+          << CsvOptional(g.natural->wrap) << "," << Num(g.natural->opposition) << ","
+          << Num(g.natural->comfort) << "," << Num(g.natural->closure);
+    } else {
+      out << ",,,,,";
+    }
+    out << "," << Num(g.palm_gap) << ",";
+    if (g.task) out << CsvOptional(g.task->gravity_load) << "," << CsvOptional(g.task->wrench_scale);
+    else out << ",";
+    out << "\n";
   }
   return out.str();
 }
@@ -299,6 +366,44 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
     if (!rejection.is_null()) g.rejection = r.String(rejection, at + ".rejection");
     if (j.contains("approach_distance"))
       g.approach_distance = r.Number(j["approach_distance"], at + ".approach_distance");
+    if (j.contains("palm_gap")) g.palm_gap = r.Number(j["palm_gap"], at + ".palm_gap");
+    if (j.contains("group")) {
+      const json& group = j["group"];
+      const json& size = r.Field(j, at, "group_size");
+      if (!group.is_number_integer() || group.get<int>() < 0) r.Fail(at + ".group", "an integer >= 0", group);
+      if (!size.is_number_integer() || size.get<int>() < 0) r.Fail(at + ".group_size", "an integer >= 0", size);
+      g.group = group.get<int>();
+      g.group_size = size.get<int>();
+    }
+    const auto optional_number = [&](const json& obj, const std::string& where,
+                                     const char* key) -> std::optional<double> {
+      const json& v = r.Field(obj, where, key);
+      if (v.is_null()) return std::nullopt;
+      return r.Number(v, where + "." + key);
+    };
+    if (j.contains("natural") && !j["natural"].is_null()) {
+      const json& nj = j["natural"];
+      const std::string nat = at + ".natural";
+      Naturalness n;
+      n.score = r.Number(r.Field(nj, nat, "score"), nat + ".score");
+      n.palm = optional_number(nj, nat, "palm");
+      n.wrap = optional_number(nj, nat, "wrap");
+      n.opposition = r.Number(r.Field(nj, nat, "opposition"), nat + ".opposition");
+      n.comfort = r.Number(r.Field(nj, nat, "comfort"), nat + ".comfort");
+      n.closure = r.Number(r.Field(nj, nat, "closure"), nat + ".closure");
+      g.natural = n;
+    }
+    if (j.contains("task") && !j["task"].is_null()) {
+      const json& tj = j["task"];
+      const std::string task = at + ".task";
+      TaskQuality t;
+      t.gravity_load = optional_number(tj, task, "gravity_load");
+      t.wrench_scale = optional_number(tj, task, "wrench_scale");
+      const json& worst = r.Field(tj, task, "worst_pose");
+      if (!worst.is_number_integer()) r.Fail(task + ".worst_pose", "an integer", worst);
+      t.worst_pose = worst.get<int>();
+      g.task = t;
+    }
     if (j.contains("shake") && !j["shake"].is_null()) {
       const json& sh = j["shake"];
       ShakeOutcome s;

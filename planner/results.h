@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/quality/contact.h"
+#include "planner/natural.h"
 #include "planner/plan_request.h"
+#include "planner/quality/contact.h"
 #include "planner/quality/quality.h"
 
 namespace graspsim::planner {
@@ -43,6 +44,12 @@ struct GraspResult {
   /// <name>", "collides with obstacle <name> at path pose 7"); empty for a usable grasp.
   std::string rejection;
   double approach_distance = 0;    ///< how far the hand moved along the approach (m)
+  /// m: distance from the palm links to the part at the grasp (capped at 5 cm)
+  double palm_gap = 0;
+  std::optional<Naturalness> natural;  ///< human-likeness (usable grasps)
+  std::optional<TaskQuality> task;     ///< task qualities (usable grasps)
+  int group = 0;                   ///< distinct-grasp group, 1-based (0: not usable, not grouped)
+  int group_size = 0;              ///< grasps in that group
   std::optional<ShakeOutcome> shake;
 
   bool usable() const { return rejection.empty(); }
@@ -57,12 +64,24 @@ struct PlanSummary {
   std::map<std::string, int> rejections;  ///< reason (without details after ':') -> count
   std::optional<double> best_epsilon;     ///< of the usable grasps
   std::optional<double> best_volume;
+  int groups = 0;                         ///< distinct groups of usable grasps
+  /// Set when planning stopped early because the approach cannot work: what happened and what
+  /// to change.
+  std::string diagnosis;
   double seconds = 0;
   double grasps_per_second() const { return seconds > 0 ? samples / seconds : 0; }
 };
 
-/// Usable grasps first, by epsilon (or volume) descending, then the rejected ones by the same
-/// measure; ties broken by id. Stable and independent of the input order.
+/// The value rank_by orders by: epsilon, volume, natural score (0 when unset), or the task
+/// quality (wrench scale when set, else gravity load; 0 when unset).
+double RankValue(const GraspResult& g, RankBy rank_by);
+
+/// "epsilon", "volume", "natural", "task" <-> RankBy; throws InputError naming the bad value.
+RankBy ParseRankBy(const std::string& name);
+std::string ToString(RankBy rank_by);
+
+/// Usable grasps first, by RankValue descending, then by epsilon, then the rejected ones by the
+/// same measures; ties broken by id. Stable and independent of the input order.
 void RankGrasps(std::vector<GraspResult>& grasps, RankBy rank_by);
 
 /// Counts over the grasps (seconds filled by the caller).

@@ -271,6 +271,32 @@ double SubspaceInradius(const std::vector<Wrench>& wrenches,
   return 0.0;
 }
 
+std::vector<double> RayScales(const std::vector<Wrench>& wrenches,
+                              const std::vector<Wrench>& directions, std::string* error) {
+  std::vector<double> coords = Coordinates(wrenches);
+  for (const char* options : {"Q0", "Qt"}) {
+    QhullSession session;
+    if (session.Run(options, static_cast<int>(wrenches.size()), coords.data()) != 0) {
+      *error = session.ErrorText();
+      continue;
+    }
+    qhT* qh = session.qh();
+    std::vector<double> scale(directions.size(), std::numeric_limits<double>::infinity());
+    facetT* facet;
+    FORALLfacets {
+      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> n(facet->normal);
+      const double inside = std::max(-facet->offset, 0.0);
+      for (std::size_t k = 0; k < directions.size(); ++k) {
+        const double towards = n.dot(directions[k]);
+        if (towards > 1e-15) scale[k] = std::min(scale[k], inside / towards);
+      }
+    }
+    error->clear();
+    return scale;
+  }
+  return {};
+}
+
 WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merge,
                                   Completion completion, double tolerance, bool need_volume) {
   WrenchHull result;

@@ -35,6 +35,14 @@ WrenchHull FullWrenchHull(const std::vector<Wrench>& wrenches, const std::string
 double SubspaceInradius(const std::vector<Wrench>& wrenches,
                         const Eigen::Matrix<double, 6, Eigen::Dynamic>& basis, std::string* error);
 
+/// Full hull (Qhull "Q0", "Qt" if that fails) of the wrenches, then for each direction w_k the
+/// largest s >= 0 with s w_k inside the hull: min over facets with n . w_k > 0 of -offset / n . w_k
+/// (+infinity for a zero direction). Meaningful for a hull holding the origin (a force-closure
+/// grasp); 0 for directions whose ray leaves at once. Sets *error and returns an empty vector when
+/// Qhull fails.
+std::vector<double> RayScales(const std::vector<Wrench>& wrenches,
+                              const std::vector<Wrench>& directions, std::string* error);
+
 /// When ClosestFacetWrenchHull goes on to the full hull.
 enum class Completion {
   kNever,          ///< stop once the closest facet is settled (no volume)

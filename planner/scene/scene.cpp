@@ -603,7 +603,7 @@ ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
 PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"seed", "time_s", "grasps", "threads", "rank_by", "max_samples",
                            "contact_tolerance_mm", "approach_step_mm", "standoff_mm",
-                           "reference"});
+                           "reference", "approach", "group_distance_mm", "diagnose_after"});
   PlanSettings p;
   p.threads = 0;
   double approach_step = 2e-3;
@@ -621,7 +621,20 @@ PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   if (auto x = s.Get("grasps")) p.grasps = PositiveInt(ctx, *x);
   if (auto x = s.Get("threads")) p.threads = PositiveInt(ctx, *x, 1024);
   if (auto x = s.Get("rank_by")) {
-    p.rank_by = Choice<RankBy>(ctx, *x, {{"epsilon", RankBy::kEpsilon}, {"volume", RankBy::kVolume}});
+    p.rank_by = Choice<RankBy>(ctx, *x, {{"epsilon", RankBy::kEpsilon},
+                                         {"volume", RankBy::kVolume},
+                                         {"natural", RankBy::kNatural},
+                                         {"task", RankBy::kTask}});
+  }
+  if (auto x = s.Get("approach")) {
+    p.approach_mode = Choice<ApproachMode>(
+        ctx, *x, {{"seat_palm", ApproachMode::kSeatPalm}, {"first_contact", ApproachMode::kFirstContact}});
+  }
+  if (auto x = s.Get("group_distance_mm")) {
+    p.group_distance = kMm * NumberIn(ctx, *x, 0, 1000, true, false, "a distance in mm in (0, 1000]");
+  }
+  if (auto x = s.Get("diagnose_after")) {
+    p.diagnose_after = static_cast<int>(Integer(ctx, *x, 0, 100000000, "an integer >= 0 (0: never)"));
   }
   if (auto x = s.Get("max_samples")) p.max_samples = PositiveInt(ctx, *x);
   if (auto x = s.Get("contact_tolerance_mm")) {
@@ -643,8 +656,22 @@ PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
 }
 
 QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<double>& friction) {
-  const Section s(ctx, v, {"mu", "edges", "torque_scale", "torque_origin"});
+  const Section s(ctx, v, {"mu", "edges", "torque_scale", "torque_origin", "task_wrenches"});
   QualitySpec q;
+  if (auto x = s.Get("task_wrenches")) {
+    if (!x->node.IsSequence() || x->node.size() == 0)
+      Expected(ctx, *x, "a list of wrenches, each {force_n: [x, y, z], torque_nm: [x, y, z]}");
+    for (size_t i = 0; i < x->node.size(); ++i) {
+      const Value item = Item(*x, i);
+      const Section w(ctx, item, {"force_n", "torque_nm"});
+      TaskWrench t;
+      if (auto f = w.Get("force_n")) t.f_W = Vec3(ctx, *f, "[x, y, z] in newtons");
+      if (auto m = w.Get("torque_nm")) t.tau_W = Vec3(ctx, *m, "[x, y, z] in newton metres");
+      if (t.f_W.norm() == 0 && t.tau_W.norm() == 0)
+        Expected(ctx, item, "a non-zero force_n or torque_nm");
+      q.task_wrenches_P.push_back(t);
+    }
+  }
   if (friction) q.mu = *friction;
   if (auto x = s.Get("mu")) {
     q.mu = NumberIn(ctx, *x, 0, 5, false, false, "a friction coefficient in [0, 5]");

@@ -92,6 +92,9 @@ struct QualitySpec {
   QualityParams::TorqueScaleKind torque_scale = QualityParams::TorqueScaleKind::kRmax;
   /// Torque origin in the part frame (m); unset = the centre of mass.
   std::optional<Eigen::Vector3d> p_PO;
+  /// Task wrench set in the part frame (force N, torque N m about the torque origin), for the
+  /// task quality; empty = none. (TaskWrench's f_W/tau_W hold part-frame values here.)
+  std::vector<TaskWrench> task_wrenches_P;
 };
 
 /// The shake section: whether `plan` shakes its best grasps, how many, and the test's own
