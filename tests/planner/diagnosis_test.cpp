@@ -108,13 +108,13 @@ TEST(DiagnoseRequest, FindsAPartFarTooSmallOrFarTooLargeForTheHand) {
   EXPECT_THAT(*d, HasSubstr("far too small"));
   // the middle of a 1 m wide face
   r.part_mesh_O = testing::Box(0.5, 0.5, 0.5);
-  r.approach.point_W = Vector3d(0, 0, 0.6);
+  r.approach.point_W = Vector3d(0, 0, 0.52);
   line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
   d = DiagnoseRequest(r, hand, line);
   ASSERT_TRUE(d);
   EXPECT_THAT(*d, HasSubstr("far too large"));
   // near its edge there is something to hold
-  r.approach.point_W = Vector3d(0.45, 0, 0.6);
+  r.approach.point_W = Vector3d(0.45, 0, 0.52);
   line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
   EXPECT_FALSE(DiagnoseRequest(r, hand, line));
   // a handle-sized box is fine

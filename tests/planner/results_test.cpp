@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/quality/quality.h"
+#include "sim/atomic_file.h"
 #include "sim/error.h"
 
 namespace graspsim::planner {
@@ -72,6 +73,12 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   grasps[1].rejection = "collides with obstacle wall at path pose 7";
   grasps[1].shake = ShakeOutcome{true, 0.002, 0.01, std::nullopt};
   grasps[1].volume_computed = false;
+  grasps[0].group = 3;
+  grasps[0].group_size = 17;
+  grasps[0].palm_gap = 0.0015;
+  grasps[0].natural = Naturalness{0.7, 0.9, std::nullopt, 0.6, 1.0 / 3.0, 0.8};
+  grasps[0].task = TaskQuality{0.25, 4, std::nullopt};
+  grasps[1].task = TaskQuality{std::nullopt, -1, 0.125};
   const std::string text = GraspsJson(SomeRun(), Summarize(grasps), grasps);
   const std::vector<GraspResult> back = ParseGraspsJson(text, "grasps.json");
   ASSERT_EQ(back.size(), 2u);
@@ -105,7 +112,25 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
     EXPECT_EQ(a.rejection, b.rejection);
     EXPECT_EQ(a.approach_distance, b.approach_distance);
     EXPECT_EQ(a.shake.has_value(), b.shake.has_value());
+    EXPECT_EQ(a.group, b.group);
+    EXPECT_EQ(a.group_size, b.group_size);
+    EXPECT_EQ(a.palm_gap, b.palm_gap);
+    ASSERT_EQ(a.natural.has_value(), b.natural.has_value());
+    if (a.natural) {
+      EXPECT_EQ(a.natural->score, b.natural->score);
+      EXPECT_EQ(a.natural->palm, b.natural->palm);
+      EXPECT_EQ(a.natural->wrap, b.natural->wrap);
+      EXPECT_EQ(a.natural->opposition, b.natural->opposition);
+      EXPECT_EQ(a.natural->comfort, b.natural->comfort);
+      EXPECT_EQ(a.natural->closure, b.natural->closure);
+    }
+    ASSERT_TRUE(b.task);
+    EXPECT_EQ(a.task->gravity_load, b.task->gravity_load);
+    EXPECT_EQ(a.task->worst_pose, b.task->worst_pose);
+    EXPECT_EQ(a.task->wrench_scale, b.task->wrench_scale);
   }
+  EXPECT_TRUE(back[0].natural);
+  EXPECT_FALSE(back[1].natural);
   EXPECT_TRUE(back[1].shake->passed);
   EXPECT_EQ(back[1].shake->slip_m, 0.002);
 }
@@ -134,6 +159,35 @@ TEST(ParseGraspsJson, NamesTheBadElement) {
   }
   EXPECT_THROW(ParseGraspsJson("{not json", "x.json"), InputError);
   EXPECT_THROW(ParseGraspsJson("{}", "x.json"), InputError);
+}
+
+TEST(RankGrasps, RanksByNaturalOrTaskWithEpsilonBreakingTies) {
+  std::vector<GraspResult> g(4);
+  const double eps[] = {0.1, 0.3, 0.2, 0.4};
+  const double natural[] = {0.5, 0.5, 0.9, 0.1};
+  for (int i = 0; i < 4; ++i) {
+    g[i].id = i;
+    g[i].epsilon = eps[i];
+    g[i].natural = Naturalness{natural[i], std::nullopt, std::nullopt, 0, 0, 0};
+    g[i].task = TaskQuality{1.0 - natural[i], 0, std::nullopt};
+  }
+  std::vector<GraspResult> by_natural = g;
+  RankGrasps(by_natural, ParseRankBy("natural"));
+  std::vector<int> ids;
+  for (const GraspResult& x : by_natural) ids.push_back(x.id);
+  EXPECT_EQ(ids, (std::vector<int>{2, 1, 0, 3}));
+  std::vector<GraspResult> by_task = g;
+  RankGrasps(by_task, ParseRankBy("task"));
+  ids.clear();
+  for (const GraspResult& x : by_task) ids.push_back(x.id);
+  EXPECT_EQ(ids, (std::vector<int>{3, 1, 0, 2}));
+  // a task wrench scale, when present, decides over the gravity load
+  by_task[0].task->wrench_scale = 0.0;
+  by_task[3].task->wrench_scale = 5.0;
+  RankGrasps(by_task, RankBy::kTask);
+  EXPECT_EQ(by_task[0].id, 2);
+  EXPECT_EQ(ToString(RankBy::kNatural), "natural");
+  EXPECT_THROW(ParseRankBy("beauty"), InputError);
 }
 
 TEST(RankGrasps, PutsUsableGraspsFirstByEpsilonWithTiesById) {
@@ -190,6 +244,9 @@ TEST(GraspsCsv, HasAHeaderAndOneRowPerGraspWithQuotedReasons) {
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 3);
   EXPECT_NE(csv.find("\"not force closure: a, b\""), std::string::npos);
+  EXPECT_NE(csv.find(",group,group_size,natural,palm,wrap,opposition,comfort,closure,palm_gap,"
+                     "gravity_load,wrench_scale\n"),
+            std::string::npos);
 }
 
 TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
@@ -197,8 +254,8 @@ TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "grasps.json").string();
-  WriteFileAtomically(path, "first");
-  WriteFileAtomically(path, "second version");
+  sim::WriteFileAtomically(path, "first");
+  sim::WriteFileAtomically(path, "second version");
   std::ifstream f(path);
   std::stringstream ss;
   ss << f.rdbuf();
@@ -206,7 +263,7 @@ TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1);
-  EXPECT_THROW(WriteFileAtomically((dir / "missing" / "x.json").string(), "x"), InputError);
+  EXPECT_THROW(sim::WriteFileAtomically((dir / "missing" / "x.json").string(), "x"), InputError);
   std::filesystem::remove_all(dir);
 }
 

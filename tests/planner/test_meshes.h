@@ -2,6 +2,8 @@
 // Closed, outward-wound meshes generated for planner tests and benchmarks.
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "sim/triangle_mesh.h"
 
@@ -72,6 +74,62 @@ inline sim::TriangleMesh Sphere(double r, int segments, int stacks) {
     }
   for (int i = 0; i < segments; ++i)
     m.triangles.emplace_back(north, ring(stacks - 1, i), ring(stacks - 1, i + 1));
+  return m;
+}
+
+/// A closed surface of revolution about z: the profile (radius, z) from bottom to top (radii
+/// > 0; a step in radius at one z gives an annulus), `segments` around, flat caps at both ends.
+inline sim::TriangleMesh Revolved(const std::vector<std::pair<double, double>>& profile,
+                                  int segments) {
+  sim::TriangleMesh m;
+  const int rings = static_cast<int>(profile.size());
+  for (const auto& [r, z] : profile)
+    for (int i = 0; i < segments; ++i) {
+      const double a = 2 * M_PI * i / segments;
+      m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+  const int bottom = m.num_vertices();
+  m.vertices.emplace_back(0, 0, profile.front().second);
+  m.vertices.emplace_back(0, 0, profile.back().second);
+  const int top = bottom + 1;
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int i = 0; i < segments; ++i) {
+      const int j = (i + 1) % segments;
+      const int a = k * segments + i, b = k * segments + j;
+      const int c = (k + 1) * segments + i, d = (k + 1) * segments + j;
+      m.triangles.emplace_back(a, b, d);
+      m.triangles.emplace_back(a, d, c);
+    }
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    m.triangles.emplace_back(bottom, j, i);
+    m.triangles.emplace_back(top, (rings - 1) * segments + i, (rings - 1) * segments + j);
+  }
+  return m;
+}
+
+/// A bottle standing on z = 0: body radius 35 mm up to 160 mm, a shoulder to a 14 mm neck at
+/// 200 mm, neck to 240 mm.
+inline sim::TriangleMesh Bottle(int segments = 48) {
+  return Revolved({{0.035, 0.0}, {0.035, 0.04}, {0.035, 0.08}, {0.035, 0.12}, {0.035, 0.16},
+                   {0.026, 0.18}, {0.014, 0.2}, {0.014, 0.24}},
+                  segments);
+}
+
+/// A screwdriver along z: handle radius 15 mm from 0 to 110 mm, shaft radius 3 mm to 250 mm.
+inline sim::TriangleMesh Screwdriver(int segments = 40) {
+  return Revolved({{0.015, 0.0}, {0.015, 0.055}, {0.015, 0.11}, {0.003, 0.11}, {0.003, 0.25}},
+                  segments);
+}
+
+/// A hammer-like T: a handle of radius 14 mm along z from 0 to 300 mm and a head (a box
+/// 120 x 30 x 30 mm across x) at its top; two overlapping closed shells.
+inline sim::TriangleMesh THammer(int segments = 40) {
+  sim::TriangleMesh m = Revolved({{0.014, 0.0}, {0.014, 0.1}, {0.014, 0.2}, {0.014, 0.3}}, segments);
+  const sim::TriangleMesh head = Box(0.06, 0.015, 0.015, Eigen::Vector3d(0, 0, 0.3));
+  const int base = m.num_vertices();
+  for (const auto& v : head.vertices) m.vertices.push_back(v);
+  for (const auto& t : head.triangles) m.triangles.emplace_back(t[0] + base, t[1] + base, t[2] + base);
   return m;
 }
 

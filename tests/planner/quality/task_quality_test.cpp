@@ -62,24 +62,31 @@ TEST(TaskQuality, OfTwoPadsSqueezingABoxIsMuAcrossTheSqueezeAndOneAlongIt) {
   EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), along).gravity_load, 1.0, 1e-9);
 }
 
-// The path turns the part by 90 degrees about y: at the start the weight pulls along -x in the
-// part (along the squeeze axis, load 1), at the goal along -z (across it, load mu). The minimum
-// over the path is mu, reached at the last pose; stopping at 45 degrees gives
-// min(1 / sin 45, mu / cos 45) = mu sqrt 2.
+// The hand picks the part up squeezing it vertically (the pads' axis turned onto z): the bottom
+// pad carries the weight, load 1. The path then turns the part by 90 degrees about y in steps of
+// 15 degrees, so at turn phi the weight pulls at phi from the squeeze axis and the load is
+// min(1 / cos phi, mu / sin phi): 1.035, 1, 0.707 (= mu sqrt 2), 0.577, 0.518, 0.5 (= mu). The
+// minimum over the whole path is mu at the last pose; over the first half, mu sqrt 2 at 45 deg.
 TEST(TaskQuality, OfAPathTurningTheSqueezedBoxByNinetyDegreesIsItsWorstPose) {
   const double mu = 0.5;
-  const std::vector<Contact> pads = TwoPads(0.03, 0.01);
+  std::vector<Contact> pads = TwoPads(0.03, 0.01);
+  const Eigen::Matrix3d R_vertical = RotationY(M_PI / 2).linear();
+  for (Contact& c : pads) {
+    c.p_W = R_vertical * c.p_W;
+    c.n_W = R_vertical * c.n_W;
+  }
   const QualityParams params = PadParams(mu);
-  // the grasp is made with the part turned so that gravity (-z in W) pulls along -x of the pads
-  const Isometry3d X_WO_grasp = RotationY(-M_PI / 2);
   std::vector<Isometry3d> path;
-  for (int k = 0; k <= 6; ++k) path.push_back(RotationY(-M_PI / 2 + k * M_PI / 12));
+  for (int k = 0; k <= 6; ++k) path.push_back(RotationY(k * M_PI / 12));
   TaskLoads loads;
-  loads.gravity_W = GravityAlongPath(X_WO_grasp, path, Vector3d(0, 0, -9.81));
+  loads.gravity_W = GravityAlongPath(Isometry3d::Identity(), path, Vector3d(0, 0, -9.81));
   ASSERT_EQ(loads.gravity_W.size(), 7u);
-  EXPECT_TRUE(loads.gravity_W.front().isApprox(Vector3d(-1, 0, 0), 1e-12));
-  EXPECT_NEAR(loads.gravity_W.back().x(), 0.0, 1e-12);
-  EXPECT_NEAR(std::abs(loads.gravity_W.back().z()), 1.0, 1e-12);
+  EXPECT_TRUE(loads.gravity_W.front().isApprox(Vector3d(0, 0, -1), 1e-12));
+  EXPECT_NEAR(std::abs(loads.gravity_W.back().x()), 1.0, 1e-12);
+  EXPECT_NEAR(loads.gravity_W.back().z(), 0.0, 1e-12);
+  TaskLoads start = loads;
+  start.gravity_W.resize(1);
+  EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), start).gravity_load, 1.0, 1e-9);
   const TaskQuality full = EvaluateTaskQuality(pads, params, Vector3d::Zero(), loads);
   EXPECT_NEAR(*full.gravity_load, mu, 1e-9);
   EXPECT_EQ(full.worst_pose, 6);
@@ -93,7 +100,7 @@ TEST(TaskQuality, OfAPathTurningTheSqueezedBoxByNinetyDegreesIsItsWorstPose) {
 // force: 1 N per newton, so a 2 N push scales by 0.5. A torque about the squeeze axis only by
 // friction: an edge at corner (y, z) gives tau_x = y f_z - z f_y, at most mu h per newton
 // (|y| = |z| = h), reached with zero net force and no other torque by pairing opposite corners;
-// so a 1 N m twist scales by 1 / (mu h). The set of both scales by the smaller.
+// so a 1 N m twist scales by mu h. The set of both scales by the smaller.
 TEST(TaskQuality, ScalesATaskWrenchSetToItsWorstMember) {
   const double mu = 0.5, h = 0.01;
   const std::vector<Contact> pads = TwoPads(0.03, h);
@@ -103,11 +110,12 @@ TEST(TaskQuality, ScalesATaskWrenchSetToItsWorstMember) {
   EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), push).wrench_scale, 0.5, 1e-9);
   TaskLoads twist;
   twist.wrenches = {{Vector3d::Zero(), Vector3d(1, 0, 0)}};
-  EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), twist).wrench_scale,
-              1.0 / (mu * h), 1e-6);
+  EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), twist).wrench_scale, mu * h,
+              1e-12);
   TaskLoads both = push;
   both.wrenches.push_back(twist.wrenches[0]);
-  EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), both).wrench_scale, 0.5, 1e-9);
+  EXPECT_NEAR(*EvaluateTaskQuality(pads, params, Vector3d::Zero(), both).wrench_scale, mu * h,
+              1e-12);
   EXPECT_FALSE(EvaluateTaskQuality(pads, params, Vector3d::Zero(), both).gravity_load);
 }
 
