@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace graspsim::planner {
 
@@ -26,5 +27,14 @@ struct Sample {
 
 /// Draws sample `index`: roll uniform in [0, 2 pi).
 Sample DrawSample(std::uint64_t plan_seed, int index);
+
+/// Draws sample `index` spending a share of the samples near rolls that worked: with
+/// probability `share` (from a second generator of the sample's own seed) a roll of
+/// `good_rolls` picked uniformly plus a normal jitter of standard deviation `spread_rad`, else
+/// (and always when `good_rolls` is empty) the uniform roll of DrawSample. The result depends only on (plan_seed, index, good_rolls), so
+/// sampling in rounds (good_rolls from the finished rounds, in sample order) stays independent
+/// of the thread count. Roll in [0, 2 pi).
+Sample DrawSampleNear(std::uint64_t plan_seed, int index, const std::vector<double>& good_rolls,
+                      double share, double spread_rad);
 
 }  // namespace graspsim::planner

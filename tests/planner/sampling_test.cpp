@@ -104,5 +104,28 @@ TEST(DeterministicMap, RethrowsTheFirstErrorOfAWorker) {
   EXPECT_THROW(DeterministicMap(s, make, f), std::runtime_error);
 }
 
+TEST(DrawSampleNear, IsTheUniformSampleWithoutGoodRollsOrWithAZeroShare) {
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(DrawSampleNear(9, i, {}, 0.5, 0.1).roll, DrawSample(9, i).roll);
+    EXPECT_EQ(DrawSampleNear(9, i, {1.0, 2.0}, 0.0, 0.1).roll, DrawSample(9, i).roll);
+  }
+}
+
+TEST(DrawSampleNear, SpendsAboutTheShareOfSamplesCloseToTheGoodRolls) {
+  const std::vector<double> good = {0.5, 4.0};
+  int near = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const double roll = DrawSampleNear(3, i, good, 0.5, 0.05).roll;
+    EXPECT_GE(roll, 0.0);
+    EXPECT_LT(roll, 2 * M_PI);
+    EXPECT_EQ(roll, DrawSampleNear(3, i, good, 0.5, 0.05).roll) << "deterministic";
+    near += std::abs(roll - 0.5) < 0.2 || std::abs(roll - 4.0) < 0.2;
+  }
+  // half drawn near (within 4 sigma), plus the uniform half's 0.8 / 2 pi share of the circle
+  const double expected = n * (0.5 + 0.5 * 0.8 / (2 * M_PI));
+  EXPECT_NEAR(near, expected, 0.05 * n);
+}
+
 }  // namespace
 }  // namespace graspsim::planner
