@@ -60,6 +60,9 @@ struct PlanSettings {
   /// part or an obstacle (below any link's radius, so no link passes through a surface)
   double step = 3e-3;
   ApproachMode approach_mode = ApproachMode::kSeatPalm;
+  /// After the first round of samples (uniform rolls), spend half of each later round near the
+  /// rolls of the usable grasps found so far (DrawSampleNear); false: every roll uniform.
+  bool sample_near_good_rolls = true;
   /// m: grasps closer than this (planner/grouping.h) are one group
   double group_distance = 0.04;
   /// Stop after the first `diagnose_after` samples when all of them are rejected for one reason

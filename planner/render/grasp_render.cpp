@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hand/kinematics.h"
+#include "planner/grouping.h"
 #include "sim/contact_sheet.h"
 #include "sim/mesh_geometry.h"
 
@@ -72,13 +73,18 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
                                              const Eigen::Vector3d& approach_W,
                                              const SnapshotSettings& settings) {
   std::vector<std::string> written;
-  const int n = std::min<int>(settings.top, static_cast<int>(ranked.size()));
+  // the best grasp of each of the first `top` groups; without usable grasps, the first ones
+  std::vector<int> shown = GroupLeaders(ranked, settings.top);
+  if (shown.empty())
+    for (int i = 0; i < std::min<int>(settings.top, static_cast<int>(ranked.size())); ++i)
+      shown.push_back(i);
+  const int n = static_cast<int>(shown.size());
   if (n <= 0) return written;
   sim::Renderer renderer(settings.width, settings.height, settings.supersample);
   std::vector<sim::Image> images;
   std::vector<std::string> captions;
   for (int i = 0; i < n; ++i) {
-    const GraspResult& g = ranked[i];
+    const GraspResult& g = ranked[shown[i]];
     images.push_back(RenderGrasp(renderer, request, hand, g, settings.view, approach_W));
     char name[64];
     std::snprintf(name, sizeof name, "grasp_%02d_id%d.png", i + 1, g.id);
@@ -87,9 +93,18 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
     written.push_back(path);
     char caption[160];
     std::snprintf(caption, sizeof caption, "#%d  id %d  eps %.4f", i + 1, g.id, g.epsilon);
-    captions.push_back(std::string(caption) + "\n" +
-                       (g.usable() ? std::to_string(g.contacts.size()) + " contacts"
-                                   : g.rejection));
+    std::string second = g.usable() ? std::to_string(g.contacts.size()) + " contacts" : g.rejection;
+    if (g.group > 0) {
+      char extra[96];
+      std::snprintf(extra, sizeof extra, ", group of %d", g.group_size);
+      second += extra;
+    }
+    if (g.natural) {
+      char extra[64];
+      std::snprintf(extra, sizeof extra, ", natural %.2f", g.natural->score);
+      second += extra;
+    }
+    captions.push_back(std::string(caption) + "\n" + second);
   }
   const sim::Image sheet =
       sim::ContactSheet(images, captions, std::max(1, std::min(settings.columns, n)));

@@ -31,9 +31,10 @@ struct SnapshotSettings {
   int columns = 5;         ///< of the contact sheet
 };
 
-/// Writes grasp_<rank>_id<id>.png for the first `top` grasps (already ranked) and
-/// contact_sheet.png with captions (rank, id, epsilon, reason) into `dir`; returns the paths
-/// written. Nothing is written for an empty list. Throws InputError if a file cannot be written.
+/// Writes grasp_<k>_id<id>.png for the best grasp of each of the first `top` groups of the
+/// ranked and grouped list (planner/grouping.h; without usable grasps: the first `top` grasps)
+/// and contact_sheet.png with captions (k, id, epsilon, contacts or reason, group size, natural
+/// score) into `dir`; returns the paths written. Nothing is written for an empty list. Throws InputError if a file cannot be written.
 std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanRequest& request,
                                              const hand::HandModel& hand,
                                              const std::vector<GraspResult>& ranked,
