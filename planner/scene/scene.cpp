@@ -603,7 +603,8 @@ ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
 PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"seed", "time_s", "grasps", "threads", "rank_by", "max_samples",
                            "contact_tolerance_mm", "approach_step_mm", "standoff_mm",
-                           "reference", "approach", "group_distance_mm", "diagnose_after"});
+                           "reference", "approach", "group_distance_mm", "diagnose_after",
+                           "roll_sampling"});
   PlanSettings p;
   p.threads = 0;
   double approach_step = 2e-3;
@@ -629,6 +630,9 @@ PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   if (auto x = s.Get("approach")) {
     p.approach_mode = Choice<ApproachMode>(
         ctx, *x, {{"seat_palm", ApproachMode::kSeatPalm}, {"first_contact", ApproachMode::kFirstContact}});
+  }
+  if (auto x = s.Get("roll_sampling")) {
+    p.sample_near_good_rolls = Choice<bool>(ctx, *x, {{"near", true}, {"uniform", false}});
   }
   if (auto x = s.Get("group_distance_mm")) {
     p.group_distance = kMm * NumberIn(ctx, *x, 0, 1000, true, false, "a distance in mm in (0, 1000]");
