@@ -15,6 +15,8 @@ using Eigen::Vector3d;
 // palm component: 1 within kPalmTouch of the part, 0 from kPalmFar on
 constexpr double kPalmTouch = 2e-3;
 constexpr double kPalmFar = 15e-3;
+// wrap component: 1 with the flexion axis along the part's axis, 0 from 45 degrees off it
+const double kWrapZero = std::cos(M_PI / 4);
 // a component never counts below this in the geometric mean (so one zero does not hide the rest)
 constexpr double kFloor = 0.01;
 
@@ -119,7 +121,8 @@ Naturalness ScoreNaturalness(const NaturalInput& in) {
       const auto [axis_O, elongation] = in.part->LocalAxis(in.X_WO.inverse() * centre, radius);
       const Vector3d axis_W = in.X_WO.linear() * axis_O;
       const double along = std::abs(axis_W.dot(FlexionAxis(hand, X_WL)));
-      out.wrap = 1 - elongation * (1 - along);
+      const double across = std::clamp((along - kWrapZero) / (1 - kWrapZero), 0.0, 1.0);
+      out.wrap = 1 - elongation * (1 - across);
     }
   }
 
@@ -151,8 +154,8 @@ Naturalness ScoreNaturalness(const NaturalInput& in) {
     log_sum += w * std::log(std::max(*c, kFloor));
     weights += w;
   };
-  add(out.palm, 0.3);
-  add(out.wrap, 0.25);
+  add(out.palm, 0.25);
+  add(out.wrap, 0.3);
   add(out.opposition, 0.15);
   add(out.comfort, 0.1);
   add(out.closure, 0.2);

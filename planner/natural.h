@@ -8,10 +8,11 @@
 //               opposition to the fingers (Napier 1956, "The prehensile movements of the human
 //               hand", J Bone Joint Surg 38B; Cutkosky 1989; Feix et al. 2016).
 //   wrap        power grips only: the fingers' flexion plane across the local axis of the part
-//               (Cutkosky 1989: "object axis across the palm"). |cos| of the angle between the
+//               (Cutkosky 1989: "object axis across the palm"). With a the angle between the
 //               fingers' mean flexion axis and the part's local axis (the direction least along
-//               the surface normals near the contacts), blended to 1 where the part has no axis
-//               (a ball): 1 - elongation * (1 - |cos|).
+//               the surface normals near the contacts): c = (cos a - cos 45deg) / (1 - cos 45deg)
+//               clamped to [0, 1] (1 at 0 degrees, 0 from 45), blended to 1 where the part has no
+//               axis (a ball): 1 - elongation * (1 - c).
 //   opposition  thumb (or, for power grips, palm) pushing against the fingers: (1 - n_o . n_f) / 2
 //               for the unit mean inward normals of the opposing and the finger contacts
 //               (Iberall 1997, "Human prehension and dexterous robot hands", IJRR 16(3): pad and
@@ -23,7 +24,7 @@
 //   closure     how closely the posture matches the grip's closed configuration:
 //               1 - mean over moving DOFs of |q - q_closed| / |q_closed - q_open|, clamped.
 //
-// score = weighted geometric mean of the applicable components (weights palm 0.3, wrap 0.25,
+// score = weighted geometric mean of the applicable components (weights palm 0.25, wrap 0.3,
 // opposition 0.15, comfort 0.1, closure 0.2, renormalised over those that apply), each clamped
 // to at least 0.01: a grasp is only as natural as its weakest feature allows.
 

@@ -55,6 +55,11 @@ struct PlanSettings {
   /// Fast path: also compute every grasp's hull volume (the full hull; about 3x slower). Always
   /// on with rank_by volume and in the reference path.
   bool compute_volume = false;
+  /// Fast path: give grasps that are not force closure the full hull's (negative) epsilon, as
+  /// the reference path does. false (default): one separating facet's distance, an upper bound
+  /// <= 0 of it, enough to reject them and several times cheaper (QualityParams::
+  /// exact_nonclosure_epsilon); force-closure grasps always get the exact epsilon.
+  bool exact_rejected_epsilon = false;
   double contact_tolerance = 1e-4;    ///< m: first contacts are located to within this
   /// m: largest motion of any hand point between two collision checks once the hand is near the
   /// part or an obstacle (below any link's radius, so no link passes through a surface)
@@ -65,6 +70,9 @@ struct PlanSettings {
   bool sample_near_good_rolls = true;
   /// m: grasps closer than this (planner/grouping.h) are one group
   double group_distance = 0.04;
+  /// The task quality (a full hull per grasp, several ms) is computed for the best grasp of each
+  /// of the first `task_quality_groups` groups; with rank_by task, for every usable grasp.
+  int task_quality_groups = 10;
   /// Stop after the first `diagnose_after` samples when all of them are rejected for one reason
   /// (0: never).
   int diagnose_after = 500;

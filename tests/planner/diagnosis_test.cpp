@@ -72,7 +72,7 @@ TEST(Plan, StopsEarlyWithADiagnosisWhenTheTableBlocksEveryStartPose) {
   const hand::HandModel hand = hand::BuiltInHand("human");
   PlanRequest r = BoxOnTable(hand);
   // from the side, 1 cm above the table: the open hand reaches below the table top
-  r.approach.point_W = Vector3d(0.3, 0, 0.01);
+  r.approach.point_W = Vector3d(0.12, 0, 0.01);
   r.settings.threads = 2;
   const PlanResult result = Plan(r, hand);
   EXPECT_EQ(result.summary.samples, 500);

@@ -116,16 +116,17 @@ inline sim::TriangleMesh Bottle(int segments = 48) {
                   segments);
 }
 
-/// A screwdriver along z: handle radius 15 mm from 0 to 110 mm, shaft radius 3 mm to 250 mm.
+/// A large screwdriver along z: handle radius 19 mm (38 mm across) from 0 to 110 mm, shaft
+/// radius 4 mm to 250 mm.
 inline sim::TriangleMesh Screwdriver(int segments = 40) {
-  return Revolved({{0.015, 0.0}, {0.015, 0.055}, {0.015, 0.11}, {0.003, 0.11}, {0.003, 0.25}},
+  return Revolved({{0.019, 0.0}, {0.019, 0.055}, {0.019, 0.11}, {0.004, 0.11}, {0.004, 0.25}},
                   segments);
 }
 
-/// A hammer-like T: a handle of radius 14 mm along z from 0 to 300 mm and a head (a box
-/// 120 x 30 x 30 mm across x) at its top; two overlapping closed shells.
+/// A hammer-like T: a handle of radius 17 mm (34 mm across, a club hammer's) along z from 0 to
+/// 300 mm and a head (a box 120 x 30 x 30 mm across x) at its top; two overlapping closed shells.
 inline sim::TriangleMesh THammer(int segments = 40) {
-  sim::TriangleMesh m = Revolved({{0.014, 0.0}, {0.014, 0.1}, {0.014, 0.2}, {0.014, 0.3}}, segments);
+  sim::TriangleMesh m = Revolved({{0.017, 0.0}, {0.017, 0.1}, {0.017, 0.2}, {0.017, 0.3}}, segments);
   const sim::TriangleMesh head = Box(0.06, 0.015, 0.015, Eigen::Vector3d(0, 0, 0.3));
   const int base = m.num_vertices();
   for (const auto& v : head.vertices) m.vertices.push_back(v);

@@ -92,6 +92,38 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_TRUE(s.output.png);
 }
 
+TEST(SceneValues, ChoosingAGraspKeysAreReadIntoThePlannerAndQualitySettings) {
+  const SceneSpec s = Parse(Lines({
+      kPart, "units: mm",
+      "planner: {rank_by: natural, approach: first_contact, roll_sampling: uniform,",
+      "          group_distance_mm: 25, diagnose_after: 0}",
+      "quality: {task_wrenches: [{force_n: [0, 0, -20]}, {torque_nm: [0.5, 0, 0]}]}"}));
+  EXPECT_EQ(s.planner.rank_by, RankBy::kNatural);
+  EXPECT_EQ(s.planner.approach_mode, ApproachMode::kFirstContact);
+  EXPECT_FALSE(s.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(s.planner.group_distance, 0.025);
+  EXPECT_EQ(s.planner.diagnose_after, 0);
+  ASSERT_EQ(s.quality.task_wrenches_P.size(), 2u);
+  EXPECT_EQ(s.quality.task_wrenches_P[0].f_W, Eigen::Vector3d(0, 0, -20)) << "newtons, not scene units";
+  EXPECT_EQ(s.quality.task_wrenches_P[1].tau_W, Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_EQ(Parse(Lines({kPart, "planner: {rank_by: task}"})).planner.rank_by, RankBy::kTask);
+  const SceneSpec d = Parse(kPart);
+  EXPECT_EQ(d.planner.approach_mode, ApproachMode::kSeatPalm);
+  EXPECT_TRUE(d.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(d.planner.group_distance, 0.04);
+  EXPECT_EQ(d.planner.diagnose_after, 500);
+}
+
+TEST(SceneErrors, AZeroTaskWrenchIsAnErrorAtItsLine) {
+  try {
+    Parse(Lines({kPart, "quality:", "  task_wrenches:", "    - {force_n: [0, 0, 0]}"}));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith("t.yaml:4:"));
+    EXPECT_THAT(e.what(), HasSubstr("a non-zero force_n or torque_nm"));
+  }
+}
+
 TEST(SceneDefaults, PartFrictionIsTheDefaultMuAndQualityMuOverridesIt) {
   EXPECT_DOUBLE_EQ(Parse(Lines({"part: {mesh: meshes/cylinder.stl, friction: 0.8}"})).quality.mu,
                    0.8);
