@@ -60,7 +60,9 @@ struct Reader {
   const json& Field(const json& obj, const std::string& where, const char* key) const {
     if (!obj.is_object()) Fail(where, "an object", obj);
     const auto it = obj.find(key);
-    if (it == obj.end()) Fail(where, std::string("a key '") + key + "'", obj);
+    if (it == obj.end()) {
+      throw InputError(file + ": " + where + ": missing key \"" + std::string(key) + "\"");
+    }
     return *it;
   }
   double Number(const json& v, const std::string& where) const {
@@ -315,6 +317,69 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
     out.push_back(std::move(g));
   }
   return out;
+}
+
+namespace {
+
+json ParseDocument(const std::string& text, const std::string& name) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(name + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages) {
+  const json doc = ParseDocument(json_text, name_for_messages);
+  const Reader r{name_for_messages};
+  if (!doc.is_object()) r.Fail("document", "an object", doc);
+  PlanFileInfo info;
+  if (doc.contains("scene") && !doc["scene"].is_null()) info.scene = r.String(doc["scene"], "scene");
+  if (doc.contains("part_pose")) {
+    const json& pose = doc["part_pose"];
+    info.X_WO.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
+    const json& q = r.Field(pose, "part_pose", "quaternion_wxyz");
+    if (!q.is_array() || q.size() != 4) r.Fail("part_pose.quaternion_wxyz", "an array of 4 numbers", q);
+    const Eigen::Quaterniond quat(r.Number(q[0], "part_pose.quaternion_wxyz[0]"),
+                                  r.Number(q[1], "part_pose.quaternion_wxyz[1]"),
+                                  r.Number(q[2], "part_pose.quaternion_wxyz[2]"),
+                                  r.Number(q[3], "part_pose.quaternion_wxyz[3]"));
+    if (std::abs(quat.norm() - 1) > 1e-6) r.Fail("part_pose.quaternion_wxyz", "a unit quaternion", q);
+    info.X_WO.linear() = quat.normalized().toRotationMatrix();
+  }
+  return info;
+}
+
+QualityInput ParseQualityInput(const std::string& json_text, const std::string& name_for_messages) {
+  const json root = ParseDocument(json_text, name_for_messages);
+  const Reader r{name_for_messages};
+  if (!root.is_object()) r.Fail("document", "a JSON object with \"contacts\"", root);
+  QualityInput input;
+  const json& contacts = r.Field(root, "grasp", "contacts");
+  if (!contacts.is_array()) r.Fail("contacts", "an array", contacts);
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    Contact c;
+    c.p_W = r.Vector(r.Field(contacts[i], at, "position"), at + ".position");
+    c.n_W = r.Vector(r.Field(contacts[i], at, "normal"), at + ".normal");
+    if (!(c.n_W.norm() > 1e-12)) r.Fail(at + ".normal", "a non-zero vector", contacts[i]["normal"]);
+    if (auto link = contacts[i].find("link"); link != contacts[i].end() && link->is_string())
+      c.link = link->get<std::string>();
+    input.contacts.push_back(std::move(c));
+  }
+  QualityParams& p = input.params;
+  p.mu = r.Number(r.Field(root, "grasp", "mu"), "mu");
+  if (p.mu < 0.0) r.Fail("mu", "a number >= 0", root["mu"]);
+  const json& edges = r.Field(root, "grasp", "edges");
+  if (!edges.is_number_integer() || edges.get<long long>() < 3 || edges.get<long long>() > 4096)
+    r.Fail("edges", "an integer from 3 to 4096", edges);
+  p.edges = static_cast<int>(edges.get<long long>());
+  p.torque_origin = r.Vector(r.Field(root, "grasp", "torque_origin"), "torque_origin");
+  p.torque_scale = r.Number(r.Field(root, "grasp", "torque_scale"), "torque_scale");
+  if (p.torque_scale <= 0.0) r.Fail("torque_scale", "a number > 0", root["torque_scale"]);
+  return input;
 }
 
 }  // namespace graspsim::planner

@@ -95,4 +95,25 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps);
 std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
                                          const std::string& name_for_messages);
 
+/// What the shake test needs of a grasps.json besides its grasps.
+struct PlanFileInfo {
+  std::string scene;  ///< the scene file as `plan` was given it; empty when absent
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+};
+
+/// Reads "scene" and "part_pose" of a grasps.json. Throws InputError "file: element: expected
+/// ... (was ...)" on malformed input.
+PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages);
+
+/// One grasp to re-score: its contacts and the quality parameters.
+struct QualityInput {
+  std::vector<Contact> contacts;
+  QualityParams params;
+};
+
+/// Reads {"contacts": [{"position", "normal"[, "link"]}...], "mu", "edges", "torque_origin",
+/// "torque_scale"} (a whole grasp record of grasps.json qualifies; other keys are ignored).
+/// Throws InputError naming the element on malformed input.
+QualityInput ParseQualityInput(const std::string& json_text, const std::string& name_for_messages);
+
 }  // namespace graspsim::planner

@@ -7,6 +7,10 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
 
 #include "sim/error.h"
 
@@ -87,6 +91,17 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw FileError(path, "cannot replace the file (" + std::string(std::strerror(errno)) + ")");
   }
   guard.Release();
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  if (path == "-") {
+    return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, "cannot open the file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace graspsim::sim

@@ -85,8 +85,6 @@ void Image::Blit(const Image& src, int x, int y) {
 
 namespace {
 
-std::string Errno() { return std::strerror(errno); }
-
 // "path: what" (built with += : GCC 12 warns falsely about "literal" + std::string&&).
 InputError FileError(const std::string& path, const std::string& what) {
   std::string message = path;

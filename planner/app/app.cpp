@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include "planner/render/grasp_render.h"
+#include "sim/atomic_file.h"
 #include "sim/error.h"
 #include "sim/mesh_io.h"
 

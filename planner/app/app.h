@@ -54,6 +54,11 @@ struct MeshCheck {
 MeshCheck CheckMeshFile(const std::string& role, const std::string& name, const std::string& path,
                         double scale);
 
+/// The report of one check as `graspsim check` prints it: text lines (each ending in '\n'), or
+/// one JSON object (text, 2-space indentation).
+std::string MeshCheckText(const MeshCheck& check);
+std::string MeshCheckJson(const MeshCheck& check);
+
 /// Every mesh of a scene: the part first, then the obstacles in file order.
 std::vector<MeshCheck> CheckSceneMeshes(const planner::SceneSpec& scene);
 

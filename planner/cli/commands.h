@@ -1,6 +1,10 @@
 #pragma once
 // Each graspsim subcommand lives in its own file in planner/cli/ and registers itself on the app.
 
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+
 namespace CLI {
 class App;
 }
@@ -17,6 +21,12 @@ inline constexpr int kExitBadInput = 2;  ///< bad input or usage: a message says
 struct Exit {
   int code;
 };
+
+/// "x,y,z" -> the point; throws InputError naming `option` unless it is three finite numbers.
+Eigen::Vector3d ParsePoint(const std::string& text, const std::string& option);
+
+/// "WxH" -> (W, H); throws InputError naming `option` unless each is in [16, 8192] pixels.
+std::pair<int, int> ParseSize(const std::string& text, const std::string& option);
 
 /// graspsim check SCENE|MESH [--json] [--units U]: mesh report of a scene's meshes or one mesh.
 void AddCheckCommand(CLI::App& app);

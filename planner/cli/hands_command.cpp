@@ -6,7 +6,6 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "planner/render/hand_render.h"
 #include "sim/error.h"
@@ -102,20 +101,8 @@ struct GripRenderOptions {
   int supersample = 3;
 };
 
-// "WxH" -> (W, H); throws InputError naming the option.
-std::pair<int, int> ParseImageSize(const std::string& text) {
-  static const std::regex pattern(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
-  std::smatch m;
-  if (std::regex_match(text, m, pattern)) {
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (w >= 16 && h >= 16 && w <= 4096 && h <= 4096) return {w, h};
-  }
-  throw InputError("--size: expected WIDTHxHEIGHT with each between 16 and 4096 pixels (was \"" +
-                   text + "\")");
-}
-
 void RenderGrips(const std::string& name, const GripRenderOptions& o) {
-  const auto [width, height] = ParseImageSize(o.size);
+  const auto [width, height] = ParseSize(o.size, "--size");
   const hand::HandModel m =
       hand::BuiltInHand(name, o.side == "left" ? hand::Side::kLeft : hand::Side::kRight);
   std::vector<planner::GripState> states;

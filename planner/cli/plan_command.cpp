@@ -1,23 +1,16 @@
-// graspsim plan SCENE: sample, approach, close and score grasps; write grasps.json, grasps.csv
-// and the summary (and snapshots of the best grasps).
+// graspsim plan SCENE: sample, approach, close and score grasps (app::PlanScene); write
+// grasps.json, grasps.csv and pictures of the best grasps (app::WritePlanFiles).
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
-#include "hand/hand_model.h"
+#include "planner/app/app.h"
 #include "planner/cli/commands.h"
-#include "planner/render/grasp_render.h"
-#include "planner/plan.h"
-#include "planner/results.h"
-#include "planner/scene/scene.h"
-#include "planner/app/scene_plan.h"
 #include "sim/error.h"
 
 namespace graspsim::cli {
@@ -37,25 +30,8 @@ struct PlanOptions {
   bool no_png = false;
   bool volume = false;
   std::optional<int> top;
+  std::optional<int> shake;
 };
-
-Eigen::Vector3d ParsePoint(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) v.push_back(NAN);
-    } catch (const std::exception&) {
-      v.push_back(NAN);
-    }
-  }
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    throw InputError("--point: expected three numbers x,y,z (was '" + text + "')");
-  return {v[0], v[1], v[2]};
-}
 
 // a one-line bar with the estimated time left, redrawn in place on a terminal
 class ProgressBar {
@@ -76,8 +52,7 @@ class ProgressBar {
     if (fraction > 0.01 && fraction < 1)
       line << ", " << std::fixed << std::setprecision(0) << elapsed * (1 - fraction) / fraction
            << " s left";
-    line << "   ";
-    std::cerr << line.str() << std::flush;
+    std::cerr << line.str() << "   " << std::flush;
     drawn_ = true;
   }
   ~ProgressBar() {
@@ -91,15 +66,14 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-void RunPlan(const PlanOptions& o) {
-  planner::SceneSpec scene = planner::LoadScene(o.scene);
+// the command line's settings over the scene's
+void Override(const PlanOptions& o, planner::SceneSpec& scene) {
   if (!o.point.empty()) {
     if (!scene.approach) scene.approach = planner::ApproachSpec{};
     scene.approach->kind = planner::ApproachSpec::Kind::kPoint;
-    scene.approach->p_PA = ParsePoint(o.point) * planner::MetresPerUnit(scene.units);
+    scene.approach->p_PA = ParsePoint(o.point, "--point") * planner::MetresPerUnit(scene.units);
   }
-  planner::ScenePlan plan = planner::PrepareScenePlan(scene);
-  planner::PlanSettings& s = plan.request.settings;
+  planner::PlanSettings& s = scene.planner;
   if (o.time_s || o.grasps) {
     s.time_s = o.time_s;
     s.grasps = o.grasps;
@@ -110,56 +84,49 @@ void RunPlan(const PlanOptions& o) {
   if (o.volume) s.compute_volume = true;
   if (o.rank_by == "volume") s.rank_by = planner::RankBy::kVolume;
   if (o.rank_by == "epsilon") s.rank_by = planner::RankBy::kEpsilon;
-
-  std::filesystem::path out = o.out;
-  if (out.empty()) out = scene.output.dir.empty() ? std::filesystem::path("out") / scene.name
-                                                  : std::filesystem::path(scene.output.dir);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw InputError(out.string() + ": cannot create the output folder (" + ec.message() + ")");
-
-  planner::PlanResult result;
-  {
-    ProgressBar bar(s.grasps, s.time_s);
-    result = planner::Plan(plan.request, plan.hand,
-                           o.quiet ? planner::PlanProgress{} : planner::PlanProgress(std::ref(bar)));
+  if (o.top) scene.output.top = *o.top;
+  if (o.no_png) scene.output.png = false;
+  if (o.shake) {
+    scene.shake.enabled = *o.shake > 0;
+    scene.shake.top = *o.shake;
   }
-  planner::RunInfo info;
-  info.scene = o.scene;
-  info.hand = plan.hand.name();
-  for (const hand::Dof& d : plan.hand.dofs()) info.dof_names.push_back(d.name);
-  for (const hand::Link& l : plan.hand.links()) info.link_names.push_back(l.name);
-  info.settings = s;
-  info.approach = result.approach;
-  info.X_WO = plan.request.X_WO;
-  planner::WriteFileAtomically((out / "grasps.json").string(),
-                               planner::GraspsJson(info, result.summary, result.grasps));
-  if (scene.output.csv)
-    planner::WriteFileAtomically((out / "grasps.csv").string(), planner::GraspsCsv(result.grasps));
+}
 
-  std::vector<std::string> pictures;
-  if (scene.output.png && !o.no_png && !result.grasps.empty()) {
-    planner::SnapshotSettings shots;
-    shots.top = o.top ? *o.top : scene.output.top;
-    shots.width = scene.render.width;
-    shots.height = scene.render.height;
-    shots.supersample = scene.render.supersample;
-    shots.view = planner::ToSimView(scene.render.view);
-    pictures = planner::WriteGraspSnapshots(out.string(), plan.request, plan.hand, result.grasps,
-                                            result.approach.d_W, shots);
-  }
-
+void RunPlan(const PlanOptions& o) {
+  planner::SceneSpec scene = planner::LoadScene(o.scene);
+  Override(o, scene);
+  const std::string out = app::OutputDir(scene, o.out);
+  std::optional<app::PlannedScene> planned;
+  std::vector<std::string> written;
+  app::WithThreads(scene.planner.threads, [&] {
+    const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
+    ProgressBar bar(scene.planner.grasps, scene.planner.time_s);
+    planned = app::PlanScene(scene, meshes, o.quiet ? planner::PlanProgress{} : std::ref(bar));
+    written = app::WritePlanFiles(*planned, out);
+  });
+  const app::PlannedScene& plan = *planned;
+  const planner::PlanSettings& s = plan.request.settings;
   std::cout << "scene:          " << o.scene << " (" << scene.grip << ", "
             << (s.query_mode == sim::QueryMode::kReference ? "reference" : "fast") << ", "
             << s.threads << (s.threads == 1 ? " thread" : " threads") << ", seed " << s.seed
             << ")\n";
-  std::cout << planner::FormatSummary(result.summary);
-  std::cout << "wrote:          " << (out / "grasps.json").string();
-  if (scene.output.csv) std::cout << ", " << (out / "grasps.csv").string();
+  std::cout << planner::FormatSummary(plan.result.summary);
+  if (scene.shake.enabled) {
+    int shaken = 0, passed = 0;
+    for (const planner::GraspResult& g : plan.result.grasps) {
+      if (!g.shake) continue;
+      ++shaken;
+      passed += g.shake->passed;
+    }
+    std::cout << "shaken:         " << passed << " of " << shaken << " held\n";
+  }
+  std::cout << "wrote:          " << written.front();
+  if (scene.output.csv) std::cout << ", " << written[1];
   std::cout << "\n";
-  if (!pictures.empty())
-    std::cout << "pictures:       " << pictures.size() - 1 << " grasps and "
-              << pictures.back() << "\n";
+  const std::size_t tables = scene.output.csv ? 2 : 1;
+  if (written.size() > tables)
+    std::cout << "pictures:       " << written.size() - tables - 1 << " grasps and "
+              << written.back() << "\n";
 }
 
 }  // namespace
@@ -176,7 +143,8 @@ void AddPlanCommand(CLI::App& app) {
   time->excludes(grasps);
   grasps->excludes(time);
   time->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", options->threads, "worker threads (results do not depend on it)")
+  cmd->add_option("--threads", options->threads,
+                  "worker threads for every stage (results do not depend on it)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", options->seed, "plan seed (sample i uses its own generator from it)");
   cmd->add_option("--point", options->point,
@@ -190,6 +158,10 @@ void AddPlanCommand(CLI::App& app) {
   cmd->add_flag("--volume", options->volume,
                 "also compute every grasp's hull volume (always with --rank-by volume, --reference)");
   cmd->add_option("--top", options->top, "how many of the best grasps to picture (default: the scene's output.top)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shake", options->shake,
+                  "shake the best N usable grasps after planning (default: the scene's shake "
+                  "section; 0 = none)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([options] { RunPlan(*options); });
 }

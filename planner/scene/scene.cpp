@@ -895,8 +895,8 @@ SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_m
     }
   }
   if (auto x = s.Get("approach")) scene.approach = ReadApproach(ctx, *x);
-  if (auto x = s.Get("planner")) scene.planner = ReadPlanner(ctx, *x);
-  if (!s.Has("planner")) scene.planner.grasps = 200;
+  // an absent section reads as an empty one: the same defaults either way
+  scene.planner = ReadPlanner(ctx, s.Get("planner").value_or(Value{YAML::Node(YAML::NodeType::Map), "planner", 0}));
   scene.quality.mu = scene.part.friction.value_or(scene.quality.mu);
   if (auto x = s.Get("quality")) scene.quality = ReadQuality(ctx, *x, scene.part.friction);
   if (auto x = s.Get("shake")) scene.shake = ReadShake(ctx, *x);

@@ -132,7 +132,11 @@ TEST(CheckCommand, ExitsOneWhenNoTriangleSurvivesRepair) {
   const json j = json::parse(r.out);
   EXPECT_FALSE(j["usable"]);
   EXPECT_EQ(j["repair"]["degenerate_triangles_removed"], 2);
-  EXPECT_THAT(r.err, HasSubstr(file + ": not usable"));
+  EXPECT_EQ(r.err, "") << "the JSON report says it once";
+  const CliRun text = Graspsim(dir, "check '" + file + "'");
+  EXPECT_EQ(text.code, 1);
+  EXPECT_THAT(text.out, HasSubstr("not usable"));
+  EXPECT_THAT(text.err, HasSubstr(file + ": not usable"));
 }
 
 TEST(CheckCommand, RejectsAnUnknownUnit) {

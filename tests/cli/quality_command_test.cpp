@@ -151,12 +151,12 @@ TEST_F(QualityCommand, BadInputNamesTheFileAndTheElementAndExitsWithTwo) {
   const Case cases[] = {
       {"{\"contacts\": [", "bad.json: not valid JSON"},
       {"{\"contacts\": [{\"position\": [NaN, 0, 0]}]}", "bad.json: not valid JSON"},
-      {"[1, 2]", "bad.json: expected a JSON object"},
-      {short_normal.dump(), "bad.json: contacts[3].normal: expected 3 numbers (was [0,1])"},
+      {"[1, 2]", "bad.json: document: expected a JSON object"},
+      {short_normal.dump(), "bad.json: contacts[3].normal: expected an array of 3 numbers (was [0,1])"},
       {missing_mu.dump(), "bad.json: grasp: missing key \"mu\""},
       {bad_edges.dump(), "bad.json: edges: expected an integer from 3 to 4096 (was 2)"},
       {zero_scale.dump(), "bad.json: torque_scale: expected a number > 0 (was 0)"},
-      {text_position.dump(), "bad.json: contacts[1].position: expected 3 numbers (was \"here\")"},
+      {text_position.dump(), "bad.json: contacts[1].position: expected an array of 3 numbers (was \"here\")"},
       {zero_normal.dump(), "bad.json: contacts[2].normal: expected a non-zero vector"},
   };
   for (const Case& c : cases) {

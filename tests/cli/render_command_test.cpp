@@ -63,17 +63,17 @@ TEST_F(RenderCommand, DrawsTheCylinderSceneAtTheRequestedSize) {
   const sim::Image image = sim::ReadPng(Path("c.png"));
   ASSERT_EQ(image.width(), 160);
   ASSERT_EQ(image.height(), 120);
-  // the part is framed in the middle: its steel blue there (blue above red), and the arrow's red
-  // somewhere; the corners are background grey
-  const sim::Rgb8 centre = image.at(80, 70);
-  EXPECT_GT(centre.b, centre.r + 15) << int(centre.r) << " " << int(centre.g) << " " << int(centre.b);
-  int red = 0;
+  // the part is framed with the open hand above it: its steel blue (blue above red) covers a
+  // good share of the picture, and the arrow's red shows somewhere
+  int red = 0, part = 0;
   for (int y = 0; y < 120; ++y) {
     for (int x = 0; x < 160; ++x) {
       const sim::Rgb8 p = image.at(x, y);
       red += p.r > 150 && p.g < 80 && p.b < 80;
+      part += p.b > p.r + 15 && p.b > 100;
     }
   }
+  EXPECT_GT(part, 160 * 120 / 50) << "the part";
   EXPECT_GT(red, 5) << "the approach arrow";
   int skin = 0;
   for (int y = 0; y < 120; ++y) {

@@ -192,23 +192,6 @@ TEST(GraspsCsv, HasAHeaderAndOneRowPerGraspWithQuotedReasons) {
   EXPECT_NE(csv.find("\"not force closure: a, b\""), std::string::npos);
 }
 
-TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "graspsim_results_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "grasps.json").string();
-  WriteFileAtomically(path, "first");
-  WriteFileAtomically(path, "second version");
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  EXPECT_EQ(ss.str(), "second version");
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
-  EXPECT_EQ(files, 1);
-  EXPECT_THROW(WriteFileAtomically((dir / "missing" / "x.json").string(), "x"), InputError);
-  std::filesystem::remove_all(dir);
-}
 
 }  // namespace
 }  // namespace graspsim::planner

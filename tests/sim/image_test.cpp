@@ -107,7 +107,7 @@ TEST(Png, WritingIntoAMissingFolderThrowsAndLeavesNoFile) {
   const std::string path = (dir.path() / "missing" / "out.png").string();
   EXPECT_THAT([&] { WritePng(Pattern(8, 8), path); },
               ::testing::ThrowsMessage<InputError>(
-                  HasSubstr(path + ": cannot write PNG (was: No such file or directory")));
+                  HasSubstr(path + ": cannot write (No such file or directory")));
   EXPECT_FALSE(fs::exists(path));
   EXPECT_EQ(dir.count(), 0);
 }
@@ -118,7 +118,7 @@ TEST(Png, AFailedRenameRemovesTheTemporaryFile) {
   const fs::path target = dir.path() / "taken.png";
   fs::create_directories(target / "inside");
   EXPECT_THAT([&] { WritePng(Pattern(8, 8), target.string()); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("rename failed")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("cannot replace the file")));
   EXPECT_EQ(dir.count(), 1) << "only the folder that was there before";
   EXPECT_TRUE(fs::is_directory(target));
 }

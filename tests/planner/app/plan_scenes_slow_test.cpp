@@ -14,7 +14,7 @@
 #include "hand/kinematics.h"
 #include "planner/plan.h"
 #include "planner/scene/scene.h"
-#include "planner/app/scene_plan.h"
+#include "planner/app/app.h"
 #include "sim/collision_world.h"
 
 namespace graspsim::planner {
@@ -23,6 +23,19 @@ namespace {
 using Eigen::Vector3d;
 
 const std::string kScenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
+
+// a shipped scene's request and hand, as every front end builds them (app/app.h)
+struct ScenePlan {
+  PlanRequest request;
+  hand::HandModel hand;
+};
+
+ScenePlan PrepareScenePlan(const SceneSpec& scene) {
+  const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
+  hand::HandModel hand = app::SceneHand(scene);
+  PlanRequest request = app::ScenePlanRequest(scene, meshes, hand);
+  return {std::move(request), std::move(hand)};
+}
 
 ScenePlan Cylinder(int grasps) {
   // the scene as shipped: its point is 5 mm off the centre of the top face (at the exact centre

@@ -1,0 +1,90 @@
+// graspsim render: the scene as the planner sees it before it starts (part, see-through
+// obstacles, the approach arrow at the snapped point, the open hand where its approach starts).
+#include "planner/app/app.h"
+#include "planner/render/hand_render.h"
+#include "sim/error.h"
+#include "sim/mesh_geometry.h"
+#include "sim/renderer.h"
+
+namespace graspsim::app {
+namespace {
+
+// Part colour (steel blue-grey, as CAD viewers show parts) and see-through obstacles.
+const sim::Colour kPartColour{0.62f, 0.68f, 0.77f};
+const sim::Colour kObstacleColour{0.80f, 0.78f, 0.74f};
+constexpr float kObstacleOpacity = 0.35f;
+const sim::Colour kGcpColour{0.15f, 0.65f, 0.25f};
+
+}  // namespace
+
+SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                       const std::string& view_name, int width, int height, int supersample) {
+  SceneImage out;
+  if (width <= 0 || height <= 0) {
+    width = scene.render.width;
+    height = scene.render.height;
+  }
+  if (supersample <= 0) supersample = scene.render.supersample;
+
+  // what the camera frames: the part, the arrow and the hand (obstacles such as floors may be
+  // far larger)
+  sim::RenderScene framed;
+  sim::RenderMesh part;
+  part.mesh = meshes.part_P;
+  part.X_WM = scene.part.X_WP;
+  part.colour = kPartColour;
+  framed.meshes.push_back(std::move(part));
+
+  std::optional<planner::ApproachLine> line;
+  if (scene.approach) {
+    // the approach as the planner resolves it, at the part's scene pose
+    planner::SceneSpec at_pose = scene;
+    at_pose.assembly_path.clear();
+    line = planner::ResolveApproach(SceneApproach(at_pose, meshes), meshes.part_P, scene.part.X_WP);
+    framed.arrows.push_back({line->p_W, line->d_W, 0.35 * sim::Bounds(meshes.part_P).extent().norm()});
+    out.arrow = true;
+    if (!scene.grip.empty()) {
+      const hand::HandModel hand = SceneHand(at_pose);
+      planner::PlanRequest request = ScenePlanRequest(at_pose, meshes, hand);
+      request.settings.grasps = 1;
+      const planner::Planner planner(request, hand);
+      const Eigen::Isometry3d X_WH = planner.StartPalmPose(0.0);
+      const hand::Grip& grip = hand.GetGrip(scene.grip);
+      planner::AddHandToScene(framed, hand, grip.q_open, X_WH);
+      framed.spheres.push_back({X_WH * grip.X_PG.translation(), 0.05 * hand.size().breadth_m, kGcpColour});
+      out.hand = true;
+    } else {
+      out.notes.push_back("the scene names no grip; no hand drawn");
+    }
+  }
+
+  sim::Renderer renderer(width, height, supersample);
+  sim::Camera camera;
+  if (view_name.empty() && scene.render.camera) {
+    camera = *scene.render.camera;
+    out.view = "scene camera";
+  } else {
+    sim::View view = view_name.empty() ? scene.render.view : sim::ParseView(view_name);
+    if (view == sim::View::kApproach && !line) {
+      out.notes.push_back("the approach view needs an approach point; using iso");
+      view = sim::View::kIso;
+    }
+    camera = sim::FrameScene(framed, view, renderer.aspect(),
+                             line ? line->d_W : -Eigen::Vector3d::UnitZ());
+    out.view = sim::ViewName(view) + " view";
+  }
+  sim::RenderScene all = std::move(framed);
+  for (const PreparedObstacle& o : meshes.obstacles) {
+    sim::RenderMesh item;
+    item.mesh = o.mesh_B;
+    item.X_WM = o.X_WB;
+    item.colour = kObstacleColour;
+    item.opacity = kObstacleOpacity;
+    item.outline = false;
+    all.meshes.push_back(std::move(item));
+  }
+  out.image = renderer.Render(all, camera);
+  return out;
+}
+
+}  // namespace graspsim::app

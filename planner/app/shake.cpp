@@ -1,0 +1,73 @@
+// graspsim shake and plan's shake: the best usable grasps of a plan shaken in the physics engine.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "planner/app/app.h"
+#include "sim/atomic_file.h"
+#include "sim/error.h"
+
+namespace graspsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The scene named in the file: as given (relative to the working folder, as `graspsim plan`
+// records it), else relative to the grasps file's folder.
+std::string ResolveScene(const std::string& recorded, const std::string& grasps_path) {
+  if (recorded.empty()) throw InputError(grasps_path + ": \"scene\" is missing: give --scene");
+  if (fs::exists(recorded)) return recorded;
+  const fs::path beside = fs::path(grasps_path).parent_path() / recorded;
+  if (!fs::path(recorded).is_absolute() && fs::exists(beside)) return beside.string();
+  throw InputError(grasps_path + ": scene '" + recorded + "' not found: give --scene");
+}
+
+}  // namespace
+
+PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
+  PlanFile plan;
+  plan.path = path;
+  const std::string text = sim::ReadWholeFile(path);
+  plan.grasps = planner::ParseGraspsJson(text, path);
+  const planner::PlanFileInfo info = planner::ParsePlanFileInfo(text, path);
+  plan.X_WO = info.X_WO;
+  plan.scene_path = !scene_path.empty() ? scene_path : ResolveScene(info.scene, path);
+  plan.scene = planner::LoadScene(plan.scene_path);
+  return plan;
+}
+
+std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WO,
+                             std::vector<planner::GraspResult>& grasps, int top) {
+  // the planner's part: its mass (1 kg when the scene gives none) and centre of mass
+  const planner::ShakePart part = planner::ShakePartFromMesh(
+      meshes.part_P, X_WO, scene.part.mass.value_or(1.0), scene.part.p_PCm,
+      scene.shake.params.part_density);
+  std::vector<int> shaken;
+  for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
+    planner::GraspResult& g = grasps[i];
+    if (!g.usable()) continue;
+    planner::ShakeParams params = scene.shake.params;
+    params.mu = g.quality.mu;
+    g.shake = planner::ShakeTest(hand, g, part, params);
+    shaken.push_back(static_cast<int>(i));
+  }
+  return shaken;
+}
+
+void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {
+  json doc = json::parse(sim::ReadWholeFile(plan.path));
+  for (int i : shaken) {
+    const planner::GraspResult& g = plan.grasps[i];
+    // the outcome as the planner's writer serialises it
+    const json one =
+        json::parse(planner::GraspsJson(planner::RunInfo{}, planner::Summarize({g}), {g}));
+    doc["grasps"][i]["shake"] = one.at("grasps").at(0).at("shake");
+  }
+  sim::WriteFileAtomically(plan.path, doc.dump(2) + "\n");
+}
+
+}  // namespace graspsim::app
