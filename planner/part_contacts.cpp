@@ -1,0 +1,28 @@
+// Stage 4 of a sample: one contact per link that touches the part.
+#include "planner/plan_stages.h"
+
+namespace graspsim::planner {
+
+std::vector<Contact> PartContacts(const PlanModel& m, const sim::CollisionWorld& world,
+                                  const std::vector<Eigen::Isometry3d>& X_WL, double distance) {
+  const PlanRequest& req = m.request;
+  std::vector<Contact> contacts;
+  for (int l = 0; l < m.hand.num_links(); ++l) {
+    std::optional<sim::ShapeMeshContact> best;
+    for (int i : m.shapes_of_link[l]) {
+      const auto c = world.Closest(*m.shapes[i].shape, X_WL[l] * m.shapes[i].X_LS, 0, distance);
+      if (c && (!best || c->distance < best->distance)) best = c;
+    }
+    if (!best) continue;
+    Contact c;
+    c.p_W = best->p_WM;
+    const Eigen::Vector3d n_O = SurfaceNormalAt(req.part_mesh_O, m.part_normals, m.part_around,
+                                                best->triangle, req.X_WO.inverse() * best->p_WM);
+    c.n_W = -(req.X_WO.linear() * n_O);
+    c.link = m.hand.links()[l].name;
+    contacts.push_back(std::move(c));
+  }
+  return contacts;
+}
+
+}  // namespace graspsim::planner
