@@ -187,6 +187,26 @@ std::string FormatSummary(const PlanSummary& s) {
   return out.str();
 }
 
+std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
+  std::ostringstream out;
+  int k = 0;
+  for (const GraspResult& g : ranked) {
+    if (k >= n) break;
+    if (g.group != k + 1) continue;  // leaders come in group order
+    if (k == 0) out << "best of the first groups:\n";
+    ++k;
+    out << "  #" << k << "  id " << g.id << "  group of " << g.group_size << "  eps "
+        << std::setprecision(4) << g.epsilon;
+    if (g.natural) out << "  natural " << std::setprecision(3) << g.natural->score;
+    out << "  palm " << std::fixed << std::setprecision(1) << 1000 * g.palm_gap << " mm";
+    out.unsetf(std::ios::floatfield);
+    if (g.task && g.task->gravity_load) out << "  gravity load " << std::setprecision(3) << *g.task->gravity_load;
+    if (g.task && g.task->wrench_scale) out << "  task scale " << std::setprecision(3) << *g.task->wrench_scale;
+    out << "\n";
+  }
+  return out.str();
+}
+
 std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                        const std::vector<GraspResult>& grasps) {
   json doc;

@@ -90,6 +90,10 @@ PlanSummary Summarize(const std::vector<GraspResult>& grasps);
 /// The summary as the CLI prints it (several lines, each ending in '\n').
 std::string FormatSummary(const PlanSummary& summary);
 
+/// The best grasp of each of the first n groups of a ranked, grouped list (planner/grouping.h),
+/// one line each: "#k id I group of N eps E natural S palm G mm task T"; empty without groups.
+std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n);
+
 /// What grasps.json records about the run besides the grasps.
 struct RunInfo {
   std::string scene;               ///< scene file as given

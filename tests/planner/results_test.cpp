@@ -189,6 +189,27 @@ TEST(RankGrasps, RanksByNaturalOrTaskWithEpsilonBreakingTies) {
   EXPECT_THROW(ParseRankBy("beauty"), InputError);
 }
 
+TEST(FormatBestOfGroups, ListsTheLeaderOfEachOfTheFirstGroupsInRankOrder) {
+  std::vector<GraspResult> g(4);
+  const int group[] = {1, 1, 2, 3};
+  for (int i = 0; i < 4; ++i) {
+    g[i].id = 10 + i;
+    g[i].group = group[i];
+    g[i].group_size = group[i] == 1 ? 2 : 1;
+    g[i].epsilon = 0.1 - 0.01 * i;
+    g[i].palm_gap = 0.0015;
+  }
+  g[0].natural = Naturalness{0.75, 1.0, 0.9, 0.5, 0.6, 0.7};
+  const std::string two = FormatBestOfGroups(g, 2);
+  EXPECT_EQ(two,
+            "best of the first groups:\n"
+            "  #1  id 10  group of 2  eps 0.1  natural 0.75  palm 1.5 mm\n"
+            "  #2  id 12  group of 1  eps 0.08  palm 1.5 mm\n");
+  EXPECT_EQ(FormatBestOfGroups(g, 0), "");
+  for (GraspResult& x : g) x.group = 0;
+  EXPECT_EQ(FormatBestOfGroups(g, 5), "") << "no groups: nothing usable to list";
+}
+
 TEST(RankGrasps, PutsUsableGraspsFirstByEpsilonWithTiesById) {
   std::vector<GraspResult> g(5);
   const double eps[] = {0.1, 0.3, 0.3, 0.5, 0.2};
