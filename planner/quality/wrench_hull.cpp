@@ -248,8 +248,12 @@ WrenchHull FullWrenchHull(const std::vector<Wrench>& wrenches, const std::string
   return result;
 }
 
-double SubspaceInradius(const std::vector<Wrench>& wrenches,
-                        const Eigen::Matrix<double, 6, Eigen::Dynamic>& basis, std::string* error) {
+namespace {
+
+// The full hull of the wrenches (Qhull "Q0", "Qt" if that fails), visit(n, offset) for each of
+// its facets (outward unit normal n, n . w + offset = 0); false with *error set when Qhull fails.
+template <class Visit>
+bool ForEachFullHullFacet(const std::vector<Wrench>& wrenches, std::string* error, Visit visit) {
   std::vector<double> coords = Coordinates(wrenches);
   for (const char* options : {"Q0", "Qt"}) {
     QhullSession session;
@@ -258,43 +262,39 @@ double SubspaceInradius(const std::vector<Wrench>& wrenches,
       continue;
     }
     qhT* qh = session.qh();
-    double rho = std::numeric_limits<double>::infinity();
     facetT* facet;
     FORALLfacets {
-      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> n(facet->normal);
-      const double reach = (basis.transpose() * n).norm();
-      if (reach > 1e-12) rho = std::min(rho, -facet->offset / reach);
+      visit(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(facet->normal), facet->offset);
     }
     error->clear();
-    return rho;
+    return true;
   }
-  return 0.0;
+  return false;
+}
+
+}  // namespace
+
+double SubspaceInradius(const std::vector<Wrench>& wrenches,
+                        const Eigen::Matrix<double, 6, Eigen::Dynamic>& basis, std::string* error) {
+  double rho = std::numeric_limits<double>::infinity();
+  const bool ok = ForEachFullHullFacet(wrenches, error, [&](const auto& n, double offset) {
+    const double reach = (basis.transpose() * n).norm();
+    if (reach > 1e-12) rho = std::min(rho, -offset / reach);
+  });
+  return ok ? rho : 0.0;
 }
 
 std::vector<double> RayScales(const std::vector<Wrench>& wrenches,
                               const std::vector<Wrench>& directions, std::string* error) {
-  std::vector<double> coords = Coordinates(wrenches);
-  for (const char* options : {"Q0", "Qt"}) {
-    QhullSession session;
-    if (session.Run(options, static_cast<int>(wrenches.size()), coords.data()) != 0) {
-      *error = session.ErrorText();
-      continue;
+  std::vector<double> scale(directions.size(), std::numeric_limits<double>::infinity());
+  const bool ok = ForEachFullHullFacet(wrenches, error, [&](const auto& n, double offset) {
+    const double inside = std::max(-offset, 0.0);
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      const double towards = n.dot(directions[k]);
+      if (towards > 1e-15) scale[k] = std::min(scale[k], inside / towards);
     }
-    qhT* qh = session.qh();
-    std::vector<double> scale(directions.size(), std::numeric_limits<double>::infinity());
-    facetT* facet;
-    FORALLfacets {
-      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> n(facet->normal);
-      const double inside = std::max(-facet->offset, 0.0);
-      for (std::size_t k = 0; k < directions.size(); ++k) {
-        const double towards = n.dot(directions[k]);
-        if (towards > 1e-15) scale[k] = std::min(scale[k], inside / towards);
-      }
-    }
-    error->clear();
-    return scale;
-  }
-  return {};
+  });
+  return ok ? scale : std::vector<double>{};
 }
 
 WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merge,

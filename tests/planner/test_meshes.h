@@ -22,61 +22,6 @@ inline sim::TriangleMesh Box(double a, double b, double c,
   return m;
 }
 
-/// Cylinder of radius r along z from z = 0 to z = h: `segments` around, `rings` along the side
-/// (2 * segments * rings side triangles and 2 * segments in the caps).
-inline sim::TriangleMesh Cylinder(double r, double h, int segments, int rings = 1) {
-  sim::TriangleMesh m;
-  for (int k = 0; k <= rings; ++k)
-    for (int i = 0; i < segments; ++i) {
-      const double a = 2 * M_PI * i / segments;
-      m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), h * k / rings);
-    }
-  const int bottom = m.num_vertices();
-  m.vertices.emplace_back(0, 0, 0);
-  m.vertices.emplace_back(0, 0, h);
-  const int top = bottom + 1;
-  for (int k = 0; k < rings; ++k)
-    for (int i = 0; i < segments; ++i) {
-      const int j = (i + 1) % segments;
-      const int a = k * segments + i, b = k * segments + j;
-      const int c = (k + 1) * segments + i, d = (k + 1) * segments + j;
-      m.triangles.emplace_back(a, b, d);
-      m.triangles.emplace_back(a, d, c);
-    }
-  for (int i = 0; i < segments; ++i) {
-    const int j = (i + 1) % segments;
-    m.triangles.emplace_back(bottom, j, i);
-    m.triangles.emplace_back(top, rings * segments + i, rings * segments + j);
-  }
-  return m;
-}
-
-/// UV sphere of radius r about the origin: 2 * segments * (stacks - 1) triangles.
-inline sim::TriangleMesh Sphere(double r, int segments, int stacks) {
-  sim::TriangleMesh m;
-  m.vertices.emplace_back(0, 0, -r);
-  for (int k = 1; k < stacks; ++k) {
-    const double phi = -M_PI / 2 + M_PI * k / stacks;
-    for (int i = 0; i < segments; ++i) {
-      const double a = 2 * M_PI * i / segments;
-      m.vertices.emplace_back(r * std::cos(phi) * std::cos(a), r * std::cos(phi) * std::sin(a),
-                              r * std::sin(phi));
-    }
-  }
-  m.vertices.emplace_back(0, 0, r);
-  const int north = m.num_vertices() - 1;
-  const auto ring = [&](int k, int i) { return 1 + (k - 1) * segments + (i % segments); };
-  for (int i = 0; i < segments; ++i) m.triangles.emplace_back(0, ring(1, i + 1), ring(1, i));
-  for (int k = 1; k < stacks - 1; ++k)
-    for (int i = 0; i < segments; ++i) {
-      m.triangles.emplace_back(ring(k, i), ring(k, i + 1), ring(k + 1, i + 1));
-      m.triangles.emplace_back(ring(k, i), ring(k + 1, i + 1), ring(k + 1, i));
-    }
-  for (int i = 0; i < segments; ++i)
-    m.triangles.emplace_back(north, ring(stacks - 1, i), ring(stacks - 1, i + 1));
-  return m;
-}
-
 /// A closed surface of revolution about z: the profile (radius, z) from bottom to top (radii
 /// > 0; a step in radius at one z gives an annulus), `segments` around, flat caps at both ends.
 inline sim::TriangleMesh Revolved(const std::vector<std::pair<double, double>>& profile,
@@ -105,6 +50,40 @@ inline sim::TriangleMesh Revolved(const std::vector<std::pair<double, double>>& 
     m.triangles.emplace_back(bottom, j, i);
     m.triangles.emplace_back(top, (rings - 1) * segments + i, (rings - 1) * segments + j);
   }
+  return m;
+}
+
+/// Cylinder of radius r along z from z = 0 to z = h: `segments` around, `rings` along the side
+/// (2 * segments * rings side triangles and 2 * segments in the caps).
+inline sim::TriangleMesh Cylinder(double r, double h, int segments, int rings = 1) {
+  std::vector<std::pair<double, double>> profile;
+  for (int k = 0; k <= rings; ++k) profile.emplace_back(r, h * k / rings);
+  return Revolved(profile, segments);
+}
+
+/// UV sphere of radius r about the origin: 2 * segments * (stacks - 1) triangles.
+inline sim::TriangleMesh Sphere(double r, int segments, int stacks) {
+  sim::TriangleMesh m;
+  m.vertices.emplace_back(0, 0, -r);
+  for (int k = 1; k < stacks; ++k) {
+    const double phi = -M_PI / 2 + M_PI * k / stacks;
+    for (int i = 0; i < segments; ++i) {
+      const double a = 2 * M_PI * i / segments;
+      m.vertices.emplace_back(r * std::cos(phi) * std::cos(a), r * std::cos(phi) * std::sin(a),
+                              r * std::sin(phi));
+    }
+  }
+  m.vertices.emplace_back(0, 0, r);
+  const int north = m.num_vertices() - 1;
+  const auto ring = [&](int k, int i) { return 1 + (k - 1) * segments + (i % segments); };
+  for (int i = 0; i < segments; ++i) m.triangles.emplace_back(0, ring(1, i + 1), ring(1, i));
+  for (int k = 1; k < stacks - 1; ++k)
+    for (int i = 0; i < segments; ++i) {
+      m.triangles.emplace_back(ring(k, i), ring(k, i + 1), ring(k + 1, i + 1));
+      m.triangles.emplace_back(ring(k, i), ring(k + 1, i + 1), ring(k + 1, i));
+    }
+  for (int i = 0; i < segments; ++i)
+    m.triangles.emplace_back(north, ring(stacks - 1, i), ring(stacks - 1, i + 1));
   return m;
 }
 
