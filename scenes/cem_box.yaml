@@ -65,6 +65,9 @@ planner:
   seed: 7
   grasps: 300
   rank_by: epsilon
+  # the box is wider than the hand: a seated palm lies flat on its top and the fingers curled
+  # over its far edge hit the back wall along the path; the fingertip grasp clears it
+  approach: first_contact
 
 quality:
   mu: 0.5
