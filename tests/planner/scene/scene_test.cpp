@@ -432,8 +432,8 @@ TEST(SceneErrors, WrongTypeNamesTheKeyTheLineAndTheValue) {
             "t.yaml:2: shake.enabled: expected true or false (was \"maybe\")");
   EXPECT_EQ(ErrorOf(Lines({kPart, "planner: 5"})),
             "t.yaml:2: planner: expected a mapping with keys seed, time_s, grasps, threads, "
-            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm or "
-            "reference (was \"5\")");
+            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm, "
+            "reference, approach, group_distance_mm, diagnose_after or roll_sampling (was \"5\")");
 }
 
 TEST(SceneErrors, LongValuesAreCutShortInMessages) {
