@@ -27,7 +27,7 @@ PlanRequest SphereRequest(int triangles, graspsim::sim::QueryMode mode) {
   const int segments = static_cast<int>(std::round(std::sqrt(triangles)));
   const int stacks = std::max(3, triangles / (2 * segments) + 1);
   PlanRequest r;
-  r.part_mesh_O = graspsim::planner::testing::Sphere(0.04, segments, stacks);
+  r.part_mesh_P = graspsim::planner::testing::Sphere(0.04, segments, stacks);
   r.grip = kGrip;
   r.approach.point_W = Eigen::Vector3d(0.004, 0.003, 0.2);
   r.settings.query_mode = mode;
@@ -65,10 +65,10 @@ void BM_Plan(benchmark::State& state) {
     benchmark::DoNotOptimize(g.epsilon);
   }
   state.SetItemsProcessed(index);
-  state.counters["triangles"] = request.part_mesh_O.num_triangles();
+  state.counters["triangles"] = request.part_mesh_P.num_triangles();
   state.counters["force_closure_share"] = static_cast<double>(closure) / std::max(1, index);
   Measured& m = Table()[{triangles, reference}];
-  m.triangles = request.part_mesh_O.num_triangles();
+  m.triangles = request.part_mesh_P.num_triangles();
   m.force_closure_share = static_cast<double>(closure) / std::max(1, index);
 }
 

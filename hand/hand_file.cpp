@@ -219,9 +219,9 @@ HandModel ParseHandChecked(const std::string& yaml_text, const std::string& sour
     const YAML::Node jn = n["joint"];
     r.Keys(jn, "a joint", {"name", "position", "rpy_deg", "dofs"}, {"name", "dofs"});
     const std::string joint = r.String(jn["name"], "joint name");
-    Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
-    if (jn["position"]) X_PJ.translation() = r.Vec3(jn["position"], "joint position", unit);
-    if (jn["rpy_deg"]) X_PJ.linear() = r.Rpy(jn["rpy_deg"], "joint rpy_deg");
+    Eigen::Isometry3d X_LJ = Eigen::Isometry3d::Identity();
+    if (jn["position"]) X_LJ.translation() = r.Vec3(jn["position"], "joint position", unit);
+    if (jn["rpy_deg"]) X_LJ.linear() = r.Rpy(jn["rpy_deg"], "joint rpy_deg");
     const YAML::Node dn = jn["dofs"];
     if (!dn.IsSequence() || dn.size() == 0) r.Fail(dn, "dofs must be a non-empty list");
     int parent_link = pit->second;
@@ -248,7 +248,7 @@ HandModel ParseHandChecked(const std::string& yaml_text, const std::string& sour
         couplings.push_back({static_cast<int>(dofs.size()), r.String(c["dof"], "coupling dof"), c});
       }
       dof.parent_link = parent_link;
-      dof.X_PJ = k == 0 ? X_PJ : Eigen::Isometry3d::Identity();
+      dof.X_LJ = k == 0 ? X_LJ : Eigen::Isometry3d::Identity();
       const int j = static_cast<int>(dofs.size());
       dof_index[dof.name] = j;
       Link child;
@@ -369,7 +369,7 @@ HandModel ParseHandChecked(const std::string& yaml_text, const std::string& sour
       }
       const YAML::Node gcp = g["gcp"];
       r.Keys(gcp, "a gcp", {"position", "rpy_deg", "approach", "x_axis"}, {"position"});
-      grip.X_PG.translation() = r.Vec3(gcp["position"], "gcp position", unit);
+      grip.X_HG.translation() = r.Vec3(gcp["position"], "gcp position", unit);
       if (gcp["approach"] || gcp["x_axis"]) {
         if (!(gcp["approach"] && gcp["x_axis"]) || gcp["rpy_deg"])
           r.Fail(gcp, "a gcp orientation is given by approach + x_axis, or by rpy_deg");
@@ -380,11 +380,11 @@ HandModel ParseHandChecked(const std::string& yaml_text, const std::string& sour
         x.normalize();
         // y = (a + b)/sqrt2, z = (a - b)/sqrt2 with b = a x x: then (y + z)/sqrt2 = a
         const Eigen::Vector3d b = a.cross(x);
-        grip.X_PG.linear().col(0) = x;
-        grip.X_PG.linear().col(1) = (a + b) / std::sqrt(2.0);
-        grip.X_PG.linear().col(2) = (a - b) / std::sqrt(2.0);
+        grip.X_HG.linear().col(0) = x;
+        grip.X_HG.linear().col(1) = (a + b) / std::sqrt(2.0);
+        grip.X_HG.linear().col(2) = (a - b) / std::sqrt(2.0);
       } else if (gcp["rpy_deg"]) {
-        grip.X_PG.linear() = r.Rpy(gcp["rpy_deg"], "gcp rpy_deg");
+        grip.X_HG.linear() = r.Rpy(gcp["rpy_deg"], "gcp rpy_deg");
       }
       grip.q_open = read_q(g["open_deg"], "grip '" + grip.name + "' open_deg");
       grip.q_closed = read_q(g["closed_deg"], "grip '" + grip.name + "' closed_deg");

@@ -73,8 +73,8 @@ std::filesystem::path ExecutableDir() {
 
 }  // namespace
 
-Eigen::Vector3d ApproachDirection(const Eigen::Isometry3d& X_PG) {
-  return (X_PG.linear().col(1) + X_PG.linear().col(2)) / std::sqrt(2.0);
+Eigen::Vector3d ApproachDirection(const Eigen::Isometry3d& X_HG) {
+  return (X_HG.linear().col(1) + X_HG.linear().col(2)) / std::sqrt(2.0);
 }
 
 HandModel::HandModel(std::string name, Side side, HandSize reference_size, std::vector<Link> links,
@@ -216,8 +216,8 @@ HandModel ScaleHand(const HandModel& model, double length_factor, double breadth
   std::vector<Grip> grips = model.grips();
   for (Link& l : links)
     for (LinkShape& s : l.shapes) s = ScaleShape(s, f);
-  for (Dof& d : dofs) d.X_PJ.translation() = f.asDiagonal() * d.X_PJ.translation();
-  for (Grip& g : grips) g.X_PG.translation() = f.asDiagonal() * g.X_PG.translation();
+  for (Dof& d : dofs) d.X_LJ.translation() = f.asDiagonal() * d.X_LJ.translation();
+  for (Grip& g : grips) g.X_HG.translation() = f.asDiagonal() * g.X_HG.translation();
   HandSize size{model.size().length_m * length_factor, model.size().breadth_m * breadth_factor};
   return HandModel(model.name(), model.side(), size, std::move(links), std::move(dofs),
                    std::move(grips), model.allowed_contacts());
@@ -230,10 +230,10 @@ HandModel MirrorHand(const HandModel& model) {
   for (Link& l : links)
     for (LinkShape& s : l.shapes) s.X_LS = Reflect(s.X_LS);
   for (Dof& d : dofs) {
-    d.X_PJ = Reflect(d.X_PJ);
+    d.X_LJ = Reflect(d.X_LJ);
     d.axis_J = -(Mirror() * d.axis_J);
   }
-  for (Grip& g : grips) g.X_PG = Reflect(g.X_PG);
+  for (Grip& g : grips) g.X_HG = Reflect(g.X_HG);
   const Side side = model.side() == Side::kRight ? Side::kLeft : Side::kRight;
   return HandModel(model.name(), side, model.size(), std::move(links), std::move(dofs),
                    std::move(grips), model.allowed_contacts());

@@ -44,14 +44,14 @@ struct Link {
   std::string joint;       ///< anatomical joint that moves it ("" for the root)
 };
 
-/// One revolute degree of freedom: child link frame = parent frame * X_PJ * Rot(axis_J, q).
+/// One revolute degree of freedom: child link frame = parent frame * X_LJ * Rot(axis_J, q).
 struct Dof {
   std::string name;          ///< e.g. "index_mcp_flex"
   std::string joint;         ///< anatomical joint it belongs to, e.g. "index_mcp"
   std::string finger;        ///< finger it moves (closing order works per finger)
   int parent_link = 0;       ///< link the joint frame is fixed to
   int child_link = 1;        ///< link it moves
-  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent link
+  Eigen::Isometry3d X_LJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent link
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();        ///< unit axis in the joint frame
   double lower = 0, upper = 0;  ///< limits (rad)
   int coupled_to = -1;          ///< if >= 0: q[this] = ratio * q[coupled_to] + offset
@@ -59,17 +59,17 @@ struct Dof {
 };
 
 /// A grip type: open and closed configurations, the Grasp Center Point frame G in the palm
-/// frame P (its unit vector (y+z)/sqrt(2) is the approach direction), and the closing order.
+/// frame H (its unit vector (y+z)/sqrt(2) is the approach direction), and the closing order.
 struct Grip {
   std::string name;                      ///< e.g. "Spherical Grip"
   Eigen::VectorXd q_open, q_closed;      ///< one value per DOF (rad), within limits
-  Eigen::Isometry3d X_PG = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_HG = Eigen::Isometry3d::Identity();
   std::vector<std::string> finger_order; ///< fingers closed one by one, e.g. {"thumb", "index", ...}
   std::string description;               ///< one line: what the grip holds and how
 };
 
 /// The approach direction of a GCP frame G expressed in its parent frame: (y_G + z_G)/sqrt(2).
-Eigen::Vector3d ApproachDirection(const Eigen::Isometry3d& X_PG);
+Eigen::Vector3d ApproachDirection(const Eigen::Isometry3d& X_HG);
 
 /// Everything the loader produced, checked: a tree of links and DOFs, limits, couplings, grips.
 class HandModel {

@@ -25,13 +25,13 @@ std::vector<Eigen::Isometry3d> LinkPoses(const HandModel& model, const Eigen::Is
   for (int i = 1; i < model.num_links(); ++i) {
     const int j = model.links()[i].parent_dof;
     const Dof& d = model.dofs()[j];
-    X_WL[i] = X_WL[d.parent_link] * d.X_PJ * Eigen::AngleAxisd(q[j], d.axis_J);
+    X_WL[i] = X_WL[d.parent_link] * d.X_LJ * Eigen::AngleAxisd(q[j], d.axis_J);
   }
   return X_WL;
 }
 
 Eigen::Isometry3d GcpPose(const Grip& grip, const Eigen::Isometry3d& X_WP) {
-  return X_WP * grip.X_PG;
+  return X_WP * grip.X_HG;
 }
 
 std::vector<PlacedShape> ShapePoses(const HandModel& model,

@@ -7,34 +7,12 @@
 
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
+#include "sim/primitive_distance.h"
 
 namespace graspsim::planner {
 namespace {
 
 using Eigen::Vector3d;
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Vector3d ClosestOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
-                           const Vector3d& c) {
-  const Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
 
 std::string Vec(const Vector3d& v) {
   std::ostringstream s;
@@ -55,8 +33,8 @@ SurfacePoint NearestSurfacePoint(const sim::TriangleMesh& mesh_M, const Eigen::I
   for (int t = 0; t < mesh_M.num_triangles(); ++t) {
     if (normals[t].isZero()) continue;
     const Eigen::Vector3i& f = mesh_M.triangles[t];
-    const Vector3d q = ClosestOnTriangle(p_MQ, mesh_M.vertices[f[0]], mesh_M.vertices[f[1]],
-                                         mesh_M.vertices[f[2]]);
+    const Vector3d q = sim::PointTriangleClosest(p_MQ, mesh_M.vertices[f[0]], mesh_M.vertices[f[1]],
+                                         mesh_M.vertices[f[2]]).q;
     dist2[t] = (q - p_MQ).squaredNorm();
     if (dist2[t] < best) {
       best = dist2[t];
@@ -74,8 +52,8 @@ SurfacePoint NearestSurfacePoint(const sim::TriangleMesh& mesh_M, const Eigen::I
   for (int t = 0; t < mesh_M.num_triangles(); ++t) {
     if (std::isfinite(dist2[t]) && std::sqrt(dist2[t]) <= std::sqrt(best) + tol) {
       const Eigen::Vector3i& f = mesh_M.triangles[t];
-      const Vector3d q = ClosestOnTriangle(p_MQ, mesh_M.vertices[f[0]], mesh_M.vertices[f[1]],
-                                           mesh_M.vertices[f[2]]);
+      const Vector3d q = sim::PointTriangleClosest(p_MQ, mesh_M.vertices[f[0]], mesh_M.vertices[f[1]],
+                                           mesh_M.vertices[f[2]]).q;
       if ((q - best_p).norm() <= tol) n_M += normals[t];
     }
   }
@@ -111,7 +89,7 @@ Vector3d SurfaceNormalAt(const sim::TriangleMesh& mesh_M, const std::vector<Vect
       seen.push_back(t);
       const Eigen::Vector3i& g = mesh_M.triangles[t];
       const Vector3d q =
-          ClosestOnTriangle(p_M, mesh_M.vertices[g[0]], mesh_M.vertices[g[1]], mesh_M.vertices[g[2]]);
+          sim::PointTriangleClosest(p_M, mesh_M.vertices[g[0]], mesh_M.vertices[g[1]], mesh_M.vertices[g[2]]).q;
       if ((q - p_M).norm() <= tol) n += normals[t];
     }
   }

@@ -13,9 +13,9 @@ std::optional<std::string> ObstacleRejection(const PlanModel& m, const HandQuery
     if (query.Hits(X_WL, o, distance)) return "collides with obstacle " + req.obstacles[o - 1].name;
   }
   if (req.assembly_path.empty() || query.num_meshes() <= 1) return std::nullopt;
-  const Eigen::Isometry3d X_OW = req.X_WO.inverse();
+  const Eigen::Isometry3d X_PW = req.X_WP.inverse();
   for (std::size_t k = 0; k < req.assembly_path.size(); ++k) {
-    const Eigen::Isometry3d X_move = req.assembly_path[k] * X_OW;  // carries the grasp along
+    const Eigen::Isometry3d X_move = req.assembly_path[k] * X_PW;  // carries the grasp along
     std::vector<Eigen::Isometry3d> X_k = X_WL;
     for (Eigen::Isometry3d& X : X_k) X = X_move * X;
     for (int o = 1; o < query.num_meshes(); ++o) {

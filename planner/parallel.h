@@ -1,6 +1,6 @@
 #pragma once
 // A deterministic parallel map over sample indices 0, 1, 2, ...: indices are handed out in order
-// from one counter, each worker thread owns its state (e.g. its own collision world), and the
+// from one counter, each worker (a oneTBB task) owns its state (e.g. its own collision world), and the
 // results come back ordered by index. A time budget only stops handing out new indices, so the
 // results are always those of a prefix 0..k-1: with a fixed count they are fully deterministic,
 // with a time budget deterministic up to how many samples fit.
@@ -13,6 +13,9 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #include <utility>
 #include <vector>
 
@@ -66,20 +69,23 @@ std::vector<Result> DeterministicMap(const MapSettings& settings,
     running.fetch_sub(1);
   };
 
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  // oneTBB runs the workers: an arena of `threads` slots, none reserved for the caller, so the
+  // caller is free to report progress while `threads` workers sample (the same throughput as a
+  // std::thread pool of that size, measured on the cylinder scene, and it shares TBB's threads
+  // with mesh preparation instead of oversubscribing the cores)
+  tbb::task_arena arena(threads, 0);
+  tbb::task_group group;
+  arena.execute([&] {
+    for (int t = 0; t < threads; ++t) group.run([&work, t] { work(t); });
+  });
   if (settings.progress) {
-    // the calling thread reports progress while a worker thread does its share
-    pool.emplace_back(work, 0);
     while (running.load() > 0) {
       settings.progress(done.load(), elapsed());
       std::this_thread::sleep_for(std::chrono::duration<double>(settings.progress_period_s));
     }
     settings.progress(done.load(), elapsed());
-  } else {
-    work(0);
   }
-  for (std::thread& th : pool) th.join();
+  arena.execute([&] { group.wait(); });
   if (error) std::rethrow_exception(error);
 
   std::vector<std::pair<int, Result>> all;

@@ -16,9 +16,9 @@ std::vector<Contact> PartContacts(const PlanModel& m, const sim::CollisionWorld&
     if (!best) continue;
     Contact c;
     c.p_W = best->p_WM;
-    const Eigen::Vector3d n_O = SurfaceNormalAt(req.part_mesh_O, m.part_normals, m.part_around,
-                                                best->triangle, req.X_WO.inverse() * best->p_WM);
-    c.n_W = -(req.X_WO.linear() * n_O);
+    const Eigen::Vector3d n_P = SurfaceNormalAt(req.part_mesh_P, m.part_normals, m.part_around,
+                                                best->triangle, req.X_WP.inverse() * best->p_WM);
+    c.n_W = -(req.X_WP.linear() * n_P);
     c.link = m.hand.links()[l].name;
     contacts.push_back(std::move(c));
   }

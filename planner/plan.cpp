@@ -36,7 +36,7 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
     : request(r), hand(h), grip(h.GetGrip(r.grip)) {
   PlanModel& m = *this;
   const PlanSettings& s = request.settings;
-  if (r.part_mesh_O.empty()) throw InputError("plan: the part mesh has no triangles");
+  if (r.part_mesh_P.empty()) throw InputError("plan: the part mesh has no triangles");
   if (!(s.contact_tolerance > 0) || !(s.step > s.contact_tolerance) || !(s.standoff >= 0))
     throw InputError("plan: expected contact_tolerance > 0, step > contact_tolerance and "
                      "standoff >= 0 (were " + std::to_string(s.contact_tolerance) + ", " +
@@ -44,12 +44,12 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
   ValidateQualityParams(r.quality);
   m.tol = s.contact_tolerance;
   m.near = std::max(4 * s.step, 0.02);
-  m.part = sim::CollisionMesh::Build(r.part_mesh_O);
-  m.part_normals = sim::TriangleNormals(r.part_mesh_O);
-  m.part_around = VertexTriangles(r.part_mesh_O);
+  m.part = sim::CollisionMesh::Build(r.part_mesh_P);
+  m.part_normals = sim::TriangleNormals(r.part_mesh_P);
+  m.part_around = VertexTriangles(r.part_mesh_P);
   for (const PlanObstacle& o : r.obstacles) m.obstacles.push_back(sim::CollisionMesh::Build(o.mesh_B));
-  m.line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
-  m.X_HG = m.grip.X_PG;
+  m.line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
+  m.X_HG = m.grip.X_HG;
 
   // the hand's shapes, and bounds on how far a joint moves the points distal to it
   const auto& links = h.links();
@@ -70,7 +70,7 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
     if (l == 0) break;
     const int d = links[l].parent_dof;
     const int p = dofs[d].parent_link;
-    reach[p] = std::max(reach[p], dofs[d].X_PJ.translation().norm() + reach[l]);
+    reach[p] = std::max(reach[p], dofs[d].X_LJ.translation().norm() + reach[l]);
     m.descendants[p].insert(m.descendants[p].end(), m.descendants[l].begin(), m.descendants[l].end());
   }
   m.lever.resize(dofs.size());
@@ -87,10 +87,10 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
     const Vector3d p_GS = m.X_HG.inverse() * (X_HL[hs.link] * hs.X_LS).translation();
     forward = std::max(forward, p_GS.dot(a_G) + BoundingRadius(*hs.shape));
   }
-  const double height = PartHeightAgainst(r.part_mesh_O, r.X_WO, m.line.p_W, m.line.d_W);
+  const double height = PartHeightAgainst(r.part_mesh_P, r.X_WP, m.line.p_W, m.line.d_W);
   m.start = std::max(s.standoff, height + forward + kStartClearance);
   const Vector3d gcp0 = m.line.p_W - m.start * m.line.d_W;
-  const std::optional<double> hit = RayCast(r.part_mesh_O, r.X_WO, gcp0, m.line.d_W);
+  const std::optional<double> hit = RayCast(r.part_mesh_P, r.X_WP, gcp0, m.line.d_W);
   m.goal = hit ? *hit : m.start;
   m.all_shapes.resize(m.shapes.size());
   for (std::size_t i = 0; i < m.all_shapes.size(); ++i) m.all_shapes[i] = static_cast<int>(i);
@@ -121,7 +121,7 @@ Eigen::Isometry3d Planner::StartPalmPose(double roll) const {
 
 Planner::Worker Planner::MakeWorker() const {
   auto w = std::make_unique<Worker::Impl>(impl_->request.settings.query_mode);
-  w->world.AddMesh(impl_->part, impl_->request.X_WO);
+  w->world.AddMesh(impl_->part, impl_->request.X_WP);
   for (std::size_t i = 0; i < impl_->obstacles.size(); ++i)
     w->world.AddMesh(impl_->obstacles[i], impl_->request.obstacles[i].X_WB);
   return Worker(std::move(w));

@@ -2,6 +2,24 @@
 // Everything one grasp-planning run needs, as plain values in the world frame W: the part (mesh,
 // pose, mass properties), the obstacles, an optional assembly path, the grip, the user's approach,
 // the planner settings and the quality parameters. The hand model is passed to Plan separately.
+//
+// Frames and points: one letter each, everywhere in graspsim (Drake's notation: X_AB is the pose
+// of frame B in frame A, p_AQ point Q measured in A, n_A / d_A a direction expressed in A).
+//
+//   | letter | frame or point                                                                   |
+//   |--------|----------------------------------------------------------------------------------|
+//   | W      | world                                                                            |
+//   | P      | part: the object being grasped (its mesh's own frame)                            |
+//   | B      | obstacle body (its mesh's own frame)                                             |
+//   | M      | any mesh, in functions that take one whatever it is                              |
+//   | H      | hand: the palm, the hand model's root link                                       |
+//   | L      | a hand link; J a joint frame on its parent link (X_LJ)                           |
+//   | S      | a collision shape on a link (X_LS)                                               |
+//   | G      | the grip's Grasp Center Point (X_HG; its (y+z)/sqrt2 is the approach direction)  |
+//   | Cm     | point: the part's centre of mass (p_PCm, p_WCm)                                  |
+//   | T      | point: the torque origin of the wrench space (p_WT; by default Cm)               |
+//   | A      | point: the user's approach point (p_PA)                                          |
+//   | C      | point: a contact on the part surface (p_WC)                                      |
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -50,21 +68,21 @@ struct PlanSettings {
 };
 
 struct PlanRequest {
-  sim::TriangleMesh part_mesh_O;      ///< outward-oriented part mesh, part frame O (m)
+  sim::TriangleMesh part_mesh_P;      ///< outward-oriented part mesh, part frame P (m)
   /// Part pose where the grasp is planned (for an assembly, the path's start, where the hand
   /// picks the part up).
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   double mass = 1.0;                  ///< kg
-  Eigen::Vector3d p_OCm = Eigen::Vector3d::Zero();  ///< centre of mass, part frame (m)
+  Eigen::Vector3d p_PCm = Eigen::Vector3d::Zero();  ///< centre of mass, part frame (m)
   std::vector<PlanObstacle> obstacles;
-  /// Part poses X_WO along the assembly path, start to goal; the grasped hand moves with the
+  /// Part poses X_WP along the assembly path, start to goal; the grasped hand moves with the
   /// part and must not hit an obstacle at any of them. Empty: no path.
   std::vector<Eigen::Isometry3d> assembly_path;
   std::string grip;                   ///< name of a grip of the hand model
   ApproachRequest approach;           ///< world frame
   PlanSettings settings;
   /// Friction cone and torque model; torque_origin in the world frame (m), usually the centre
-  /// of mass X_WO * p_OCm.
+  /// of mass X_WP * p_PCm.
   QualityParams quality;
 };
 

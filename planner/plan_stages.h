@@ -1,8 +1,8 @@
 #pragma once
 // The stages of one planner sample (paper, "Grasp Planning"), each a function of the prepared
 // plan and one thread's collision world. Internal to the pipeline: front ends call planner::Plan
-// (plan.h). Frames as in plan_request.h: W world, O part, B obstacle, H palm (the hand's root
-// link), L a hand link, S a link shape, G the Grasp Center Point.
+// (plan.h). Frames as in the table of plan_request.h: W world, P part, B obstacle, H palm (the
+// hand's root link), L a hand link, S a link shape, G the Grasp Center Point.
 //
 //   X_WH  = StartPalmPose(...)                     the open hand clear of the part
 //   t     = ApproachHand(...)                      advance along d_W until a link touches
@@ -40,7 +40,7 @@ struct PlanModel {
   const hand::HandModel& hand;
   const hand::Grip& grip;
   std::shared_ptr<const sim::CollisionMesh> part;
-  std::vector<Eigen::Vector3d> part_normals;          ///< per triangle, part frame O
+  std::vector<Eigen::Vector3d> part_normals;          ///< per triangle, part frame P
   std::vector<std::vector<int>> part_around;          ///< triangles around each vertex
   std::vector<std::shared_ptr<const sim::CollisionMesh>> obstacles;
   ApproachLine line;

@@ -160,12 +160,25 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                      {"standoff", st.standoff}};
   if (st.grasps) doc["settings"]["grasps"] = *st.grasps;
   if (st.time_s) doc["settings"]["time_s"] = *st.time_s;
+  // how to re-score a grasp from this file alone (README "Grasp quality")
+  doc["wrench_model"] = {
+      {"friction_pyramid",
+       "edge k of m: f_k = n + mu (cos(2 pi k/m) t1 + sin(2 pi k/m) t2), n the unit inward normal"},
+      {"tangent_basis",
+       "t1 = e_i - n_i n normalised, e_i the world axis with the smallest |n_i| (the first such "
+       "axis on a tie, x before y before z); t2 = n x t1"},
+      {"torque", "tau_k = (position - torque_origin) x f_k / torque_scale"},
+      {"mu_zero", "mu = 0: one wrench per contact, the normal force"},
+      {"epsilon",
+       "min over the facets of the convex hull of all edge wrenches of the origin's distance "
+       "inside the facet's hyperplane; force closure iff epsilon > 1e-10"},
+      {"volume", "6D volume of that hull (null where not computed)"}};
   doc["approach"] = {{"point", Vec3(info.approach.p_W)},
                      {"normal", Vec3(info.approach.n_W)},
                      {"direction", Vec3(info.approach.d_W)}};
-  const Eigen::Quaterniond q_WO(info.X_WO.linear());
-  doc["part_pose"] = {{"position", Vec3(info.X_WO.translation())},
-                      {"quaternion_wxyz", {q_WO.w(), q_WO.x(), q_WO.y(), q_WO.z()}}};
+  const Eigen::Quaterniond q_WP(info.X_WP.linear());
+  doc["part_pose"] = {{"position", Vec3(info.X_WP.translation())},
+                      {"quaternion_wxyz", {q_WP.w(), q_WP.x(), q_WP.y(), q_WP.z()}}};
   json rej = json::object();
   for (const auto& [reason, n] : summary.rejections) rej[reason] = n;
   doc["summary"] = {{"samples", summary.samples},
@@ -339,7 +352,7 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
   if (doc.contains("scene") && !doc["scene"].is_null()) info.scene = r.String(doc["scene"], "scene");
   if (doc.contains("part_pose")) {
     const json& pose = doc["part_pose"];
-    info.X_WO.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
+    info.X_WP.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
     const json& q = r.Field(pose, "part_pose", "quaternion_wxyz");
     if (!q.is_array() || q.size() != 4) r.Fail("part_pose.quaternion_wxyz", "an array of 4 numbers", q);
     const Eigen::Quaterniond quat(r.Number(q[0], "part_pose.quaternion_wxyz[0]"),
@@ -347,7 +360,7 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
                                   r.Number(q[2], "part_pose.quaternion_wxyz[2]"),
                                   r.Number(q[3], "part_pose.quaternion_wxyz[3]"));
     if (std::abs(quat.norm() - 1) > 1e-6) r.Fail("part_pose.quaternion_wxyz", "a unit quaternion", q);
-    info.X_WO.linear() = quat.normalized().toRotationMatrix();
+    info.X_WP.linear() = quat.normalized().toRotationMatrix();
   }
   return info;
 }

@@ -79,7 +79,7 @@ struct RunInfo {
   std::vector<std::string> link_names;
   PlanSettings settings;
   ApproachLine approach;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
 };
 
 /// The whole document as JSON text (2-space indentation, trailing newline).
@@ -98,7 +98,7 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
 /// What the shake test needs of a grasps.json besides its grasps.
 struct PlanFileInfo {
   std::string scene;  ///< the scene file as `plan` was given it; empty when absent
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
 };
 
 /// Reads "scene" and "part_pose" of a grasps.json. Throws InputError "file: element: expected

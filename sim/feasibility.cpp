@@ -1,4 +1,5 @@
 #include "sim/feasibility.h"
+#include "sim/primitive_distance.h"
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
@@ -60,7 +61,7 @@ void ValidateMesh(const TriangleMesh& mesh, const std::string& what) {
 
 void ValidateObstacles(const std::vector<Obstacle>& obstacles) {
   for (size_t i = 0; i < obstacles.size(); ++i) {
-    if (!obstacles[i].X_WO.matrix().allFinite()) {
+    if (!obstacles[i].X_WB.matrix().allFinite()) {
       throw InputError("feasibility: obstacle " + std::to_string(i) +
                        " has a non-finite pose (expected finite numbers)");
     }
@@ -111,7 +112,7 @@ std::vector<WorldObstacle> ToWorld(const std::vector<Obstacle>& obstacles) {
   for (const Obstacle& o : obstacles) {
     WorldObstacle w;
     w.p_W.reserve(o.mesh.vertices.size());
-    for (const Eigen::Vector3d& p_O : o.mesh.vertices) w.p_W.push_back(o.X_WO * p_O);
+    for (const Eigen::Vector3d& p_B : o.mesh.vertices) w.p_W.push_back(o.X_WB * p_B);
     w.triangles = o.mesh.triangles;
     out.push_back(std::move(w));
   }
@@ -126,46 +127,6 @@ double CoordinateScale(const std::vector<WorldObstacle>& world) {
   return s;
 }
 
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5): Voronoi
-// regions of the vertices, then the edges, else the interior. Degenerate triangles are fine.
-Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double denom = va + vb + vc;
-  if (!(denom > 0)) {
-    // collinear degenerate triangle that slipped through the edge tests: nearest of its edges
-    Eigen::Vector3d best = a;
-    auto seg = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& e) {
-      const Eigen::Vector3d d = e - s;
-      const double l2 = d.squaredNorm();
-      const double u = l2 > 0 ? std::clamp((p - s).dot(d) / l2, 0.0, 1.0) : 0.0;
-      const Eigen::Vector3d q = s + u * d;
-      if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
-    };
-    seg(a, b);
-    seg(b, c);
-    seg(c, a);
-    return best;
-  }
-  const double v = vb / denom, w = vc / denom;
-  return a + ab * v + ac * w;
-}
 
 // Exact (double) ray parameter at which o + t d meets the plane of triangle tri; `fallback`
 // when the ray grazes the plane.
@@ -293,7 +254,7 @@ class EmbreeScene {
     auto* q = static_cast<PointQuery*>(args->userPtr);
     const WorldObstacle& w = q->scene->world_[args->geomID];
     const Eigen::Vector3i& f = w.triangles[args->primID];
-    const Eigen::Vector3d c = ClosestPointOnTriangle(q->p_W, w.p_W[f[0]], w.p_W[f[1]], w.p_W[f[2]]);
+    const Eigen::Vector3d c = PointTriangleClosest(q->p_W, w.p_W[f[0]], w.p_W[f[1]], w.p_W[f[2]]).q;
     const double d2 = (c - q->p_W).squaredNorm();
     if (!(d2 < q->best2)) return false;
     q->best2 = d2;

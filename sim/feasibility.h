@@ -27,10 +27,10 @@
 
 namespace graspsim::sim {
 
-/// An obstacle: a triangle mesh (mesh frame O) placed in the world at X_WO.
+/// An obstacle: a triangle mesh (its own frame B) placed in the world at X_WB.
 struct Obstacle {
   TriangleMesh mesh;
-  Eigen::Isometry3d X_WO{Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d X_WB{Eigen::Isometry3d::Identity()};
 };
 
 enum class FeasibilityMethod { kPointwiseShortestDistance, kEnvironmentClearance };

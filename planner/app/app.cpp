@@ -48,10 +48,11 @@ int ThreadCount(int threads) {
 }
 
 void WithThreads(int threads, const std::function<void()>& f) {
-  // an arena of n slots bounds every TBB loop that f starts; the global limit also bounds loops
-  // that start their own arenas
+  // an arena of n slots bounds every TBB loop that f starts; the global limit bounds loops that
+  // start their own arenas (the planner's): n workers and the caller, which only reports progress
+  // while they sample
   const int n = ThreadCount(threads);
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n + 1);
   tbb::task_arena arena(n);
   arena.execute(f);
 }
@@ -97,7 +98,7 @@ SceneMeshes PrepareSceneMeshes(const planner::SceneSpec& scene) {
     MeshCheck& c = checks[i + 1];
     RequireUsable(c, scene, scene.obstacles[i].line);
     meshes.obstacles.push_back(
-        {scene.obstacles[i].name, std::move(c.prepared->mesh), scene.obstacles[i].X_WO});
+        {scene.obstacles[i].name, std::move(c.prepared->mesh), scene.obstacles[i].X_WB});
   }
   return meshes;
 }
@@ -189,10 +190,10 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
   }
   planner::PlanRequest r;
   r.grip = scene.grip;
-  r.part_mesh_O = meshes.part_P;
-  r.X_WO = scene.assembly_path.empty() ? scene.part.X_WP : scene.assembly_path.front();
+  r.part_mesh_P = meshes.part_P;
+  r.X_WP = scene.assembly_path.empty() ? scene.part.X_WP : scene.assembly_path.front();
   if (scene.part.mass) r.mass = *scene.part.mass;
-  r.p_OCm = scene.part.p_PCm ? *scene.part.p_PCm : meshes.part_report.mass.center_of_mass;
+  r.p_PCm = scene.part.p_PCm ? *scene.part.p_PCm : meshes.part_report.mass.center_of_mass;
   for (const PreparedObstacle& o : meshes.obstacles) r.obstacles.push_back({o.name, o.mesh_B, o.X_WB});
   r.assembly_path = scene.assembly_path;
   r.approach = SceneApproach(scene, meshes);
@@ -202,10 +203,10 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
   const planner::QualitySpec& q = scene.quality;
   r.quality.mu = q.mu;
   r.quality.edges = q.edges;
-  r.quality.torque_origin = r.X_WO * (q.p_PO ? *q.p_PO : r.p_OCm);
+  r.quality.torque_origin = r.X_WP * (q.p_PT ? *q.p_PT : r.p_PCm);
   std::vector<Vector3d> p_WV;
-  p_WV.reserve(r.part_mesh_O.vertices.size());
-  for (const Vector3d& v : r.part_mesh_O.vertices) p_WV.push_back(r.X_WO * v);
+  p_WV.reserve(r.part_mesh_P.vertices.size());
+  for (const Vector3d& v : r.part_mesh_P.vertices) p_WV.push_back(r.X_WP * v);
   r.quality.torque_scale = planner::TorqueScale(p_WV, r.quality.torque_origin, q.torque_scale);
   return r;
 }
@@ -216,7 +217,7 @@ PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
   plan.request = ScenePlanRequest(scene, meshes, plan.hand);
   plan.result = planner::Plan(plan.request, plan.hand, progress);
   if (scene.shake.enabled) {
-    ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WO, plan.result.grasps, scene.shake.top);
+    ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, scene.shake.top);
   }
   return plan;
 }
@@ -247,7 +248,7 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
   for (const hand::Link& l : plan.hand.links()) info.link_names.push_back(l.name);
   info.settings = plan.request.settings;
   info.approach = plan.result.approach;
-  info.X_WO = plan.request.X_WO;
+  info.X_WP = plan.request.X_WP;
   const std::string json = (fs::path(dir) / "grasps.json").string();
   sim::WriteFileAtomically(json, planner::GraspsJson(info, plan.result.summary, plan.result.grasps));
   written.push_back(json);

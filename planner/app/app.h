@@ -167,7 +167,7 @@ struct PlanFile {
   std::string scene_path;
   planner::SceneSpec scene;
   std::vector<planner::GraspResult> grasps;  ///< as ranked in the file
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
 };
 
 /// Reads a grasps.json and its scene (`scene_path` when given, else the one the file records,
@@ -177,7 +177,7 @@ PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path = "
 /// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake. Returns
 /// the indices (into grasps) of the grasps shaken.
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
-                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WO,
+                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top);
 
 /// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,

@@ -51,7 +51,7 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
       const Eigen::Isometry3d X_WH = planner.StartPalmPose(0.0);
       const hand::Grip& grip = hand.GetGrip(scene.grip);
       planner::AddHandToScene(framed, hand, grip.q_open, X_WH);
-      framed.spheres.push_back({X_WH * grip.X_PG.translation(), 0.05 * hand.size().breadth_m, kGcpColour});
+      framed.spheres.push_back({X_WH * grip.X_HG.translation(), 0.05 * hand.size().breadth_m, kGcpColour});
       out.hand = true;
     } else {
       out.notes.push_back("the scene names no grip; no hand drawn");

@@ -33,18 +33,18 @@ PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
   const std::string text = sim::ReadWholeFile(path);
   plan.grasps = planner::ParseGraspsJson(text, path);
   const planner::PlanFileInfo info = planner::ParsePlanFileInfo(text, path);
-  plan.X_WO = info.X_WO;
+  plan.X_WP = info.X_WP;
   plan.scene_path = !scene_path.empty() ? scene_path : ResolveScene(info.scene, path);
   plan.scene = planner::LoadScene(plan.scene_path);
   return plan;
 }
 
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
-                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WO,
+                             const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top) {
   // the planner's part: its mass (1 kg when the scene gives none) and centre of mass
   const planner::ShakePart part = planner::ShakePartFromMesh(
-      meshes.part_P, X_WO, scene.part.mass.value_or(1.0), scene.part.p_PCm,
+      meshes.part_P, X_WP, scene.part.mass.value_or(1.0), scene.part.p_PCm,
       scene.shake.params.part_density);
   std::vector<int> shaken;
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {

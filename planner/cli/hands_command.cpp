@@ -50,8 +50,8 @@ void PrintGrips(const std::string& name, bool json) {
   const hand::HandModel m = hand::BuiltInHand(name);
   nlohmann::json out = nlohmann::json::array();
   for (const hand::Grip& g : m.grips()) {
-    const Eigen::Vector3d a = hand::ApproachDirection(g.X_PG);
-    const Eigen::Vector3d p = g.X_PG.translation();
+    const Eigen::Vector3d a = hand::ApproachDirection(g.X_HG);
+    const Eigen::Vector3d p = g.X_HG.translation();
     nlohmann::json fingers = nlohmann::json::object();
     for (const std::string& f : m.fingers()) {
       nlohmann::json dofs = nlohmann::json::array();

@@ -153,7 +153,7 @@ void ValidateQualityParams(const QualityParams& params) {
   }
 }
 
-std::vector<Wrench> FrictionConeWrenches(const Contact& c, const Eigen::Vector3d& p_WO, double mu,
+std::vector<Wrench> FrictionConeWrenches(const Contact& c, const Eigen::Vector3d& p_WT, double mu,
                                          int num_edges, double r) {
   const Eigen::Vector3d n = c.n_W.normalized();
   // tangent basis: t1 = the coordinate axis least aligned with n, made orthogonal to n
@@ -163,7 +163,7 @@ std::vector<Wrench> FrictionConeWrenches(const Contact& c, const Eigen::Vector3d
   }
   const Eigen::Vector3d t1 = (Eigen::Vector3d::Unit(axis) - n[axis] * n).normalized();
   const Eigen::Vector3d t2 = n.cross(t1);
-  const Eigen::Vector3d d = c.p_W - p_WO;
+  const Eigen::Vector3d d = c.p_W - p_WT;
   const int m = mu == 0.0 ? 1 : num_edges;
   std::vector<Wrench> wrenches(m);
   for (int k = 0; k < m; ++k) {

@@ -30,7 +30,7 @@ struct QualityParams {
   };
   double mu = 0.5;  ///< Coulomb friction coefficient, >= 0
   int edges = 8;    ///< edges of the friction pyramid, >= 3
-  Eigen::Vector3d torque_origin{Eigen::Vector3d::Zero()};  ///< p_WO (m), usually the centre of mass
+  Eigen::Vector3d torque_origin{Eigen::Vector3d::Zero()};  ///< p_WT (m), usually the centre of mass
   double torque_scale = 1.0;                               ///< r (m), > 0
   /// Compute the hull volume (needs the full hull); false (default) reports volume = 0. Ranking by
   /// epsilon does not need it: compute it for the grasps you keep, or rank by volume with it.
@@ -58,10 +58,10 @@ double TorqueScale(const std::vector<Eigen::Vector3d>& p_FV, const Eigen::Vector
 void ValidateQualityParams(const QualityParams& params);
 
 /// Edge wrenches of the linearised friction cone at contact c (normal points into the part),
-/// torques about p_WO divided by r. Edge k of m: f_k = n + mu (cos(2 pi k/m) t1 + sin(2 pi k/m) t2),
+/// torques about p_WT divided by r. Edge k of m: f_k = n + mu (cos(2 pi k/m) t1 + sin(2 pi k/m) t2),
 /// normal component 1; t1 is the unit tangent nearest the coordinate axis least aligned with n.
 /// mu = 0 gives the single wrench of the normal force. n is normalised first.
-std::vector<Wrench> FrictionConeWrenches(const Contact& c, const Eigen::Vector3d& p_WO, double mu,
+std::vector<Wrench> FrictionConeWrenches(const Contact& c, const Eigen::Vector3d& p_WT, double mu,
                                          int num_edges, double r);
 
 /// All edge wrenches of all contacts, in contact order.

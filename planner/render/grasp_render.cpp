@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hand/kinematics.h"
+#include "planner/render/hand_render.h"
 #include "sim/contact_sheet.h"
 #include "sim/mesh_geometry.h"
 
@@ -20,19 +21,12 @@ sim::RenderScene Framed(const PlanRequest& request, const hand::HandModel& hand,
                         const GraspResult& grasp) {
   sim::RenderScene scene;
   sim::RenderMesh part;
-  part.mesh = request.part_mesh_O;
-  part.X_WM = request.X_WO;
+  part.mesh = request.part_mesh_P;
+  part.X_WM = request.X_WP;
   part.colour = kPartColour;
   scene.meshes.push_back(std::move(part));
-  const auto X_WL = hand::LinkPoses(hand, grasp.X_WH(), grasp.joints);
-  for (const hand::PlacedShape& ps : hand::ShapePoses(hand, X_WL)) {
-    const sim::ConvexShape& shape = hand.links()[ps.link].shapes[ps.shape].shape;
-    if (const auto* c = std::get_if<sim::Capsule>(&shape))
-      scene.capsules.push_back({*c, ps.X_WS});
-    else
-      scene.rsses.push_back({std::get<sim::Rss>(shape), ps.X_WS});
-  }
-  const double size = sim::Bounds(request.part_mesh_O).extent().norm();
+  AddHandToScene(scene, hand, grasp.joints, grasp.X_WH());
+  const double size = sim::Bounds(request.part_mesh_P).extent().norm();
   const double mu = grasp.quality.mu;
   for (const Contact& c : grasp.contacts) {
     scene.spheres.push_back({c.p_W, 0.004, kContactColour});

@@ -463,7 +463,7 @@ std::vector<ObstacleSpec> ReadObstacles(const Context& ctx, const Value& v) {
     o.line = item.line;
     std::tie(o.mesh, o.mesh_scale) = ReadMesh(ctx, s);
     o.name = s.Has("name") ? String(ctx, *s.Get("name")) : fs::path(o.mesh).stem().string();
-    if (auto p = s.Get("pose")) o.X_WO = ReadPose(ctx, *p);
+    if (auto p = s.Get("pose")) o.X_WB = ReadPose(ctx, *p);
     if (names.count(o.name)) {
       Fail(ctx, s.Has("name") ? s.KeyLine("name") : item.line,
            item.path + ": duplicate obstacle name \"" + o.name + "\" (first used on line " +
@@ -661,7 +661,7 @@ QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<
     if (x->node.IsScalar()) {
       if (x->node.Scalar() != "com") Expected(ctx, *x, "\"com\" or a point [x, y, z] in the part frame");
     } else {
-      q.p_PO = Point(ctx, *x);
+      q.p_PT = Point(ctx, *x);
     }
   }
   return q;

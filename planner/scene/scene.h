@@ -52,7 +52,7 @@ struct ObstacleSpec {
   std::string name;           ///< unique within the scene (default: the mesh file's stem)
   std::string mesh;           ///< absolute path of the mesh file
   double mesh_scale = 1.0;    ///< metres per mesh unit
-  Pose X_WO = Pose::Identity();
+  Pose X_WB = Pose::Identity();
   int line = 0;               ///< line of the list item
 };
 
@@ -91,7 +91,7 @@ struct QualitySpec {
   int edges = 8;                   ///< pyramid edges per contact
   QualityParams::TorqueScaleKind torque_scale = QualityParams::TorqueScaleKind::kRmax;
   /// Torque origin in the part frame (m); unset = the centre of mass.
-  std::optional<Eigen::Vector3d> p_PO;
+  std::optional<Eigen::Vector3d> p_PT;
 };
 
 /// The shake section: whether `plan` shakes its best grasps, how many, and the test's own

@@ -89,12 +89,12 @@ TEST(HumanHand, SelfCollisionIsDetectedWhenTheThumbIsDrivenThroughTheFingers) {
 // the hand), and the GCP origin lies at least 15 mm ahead of the palm centre along a.
 TEST(HumanHand, ApproachPointsFromThePalmTowardTheGraspCentre) {
   for (const Grip& g : Right().grips()) {
-    const Eigen::Vector3d a = ApproachDirection(g.X_PG);
-    const Eigen::Vector3d p = g.X_PG.translation();
+    const Eigen::Vector3d a = ApproachDirection(g.X_HG);
+    const Eigen::Vector3d p = g.X_HG.translation();
     EXPECT_NEAR(a.norm(), 1.0, 1e-12);
     EXPECT_GT(a.z(), 0.5) << g.name;
     EXPECT_GT(a.dot(p), 0.015) << g.name;
-    EXPECT_NEAR(g.X_PG.linear().determinant(), 1.0, 1e-9);
+    EXPECT_NEAR(g.X_HG.linear().determinant(), 1.0, 1e-9);
   }
 }
 
@@ -105,7 +105,7 @@ TEST(HumanHand, TipPinchBringsThumbAndIndexTipsTogether) {
   const auto closed = LinkPoses(m, Eigen::Isometry3d::Identity(), g.q_closed);
   EXPECT_LT((Tip(m, closed, "thumb") - Tip(m, closed, "index")).norm(), 0.02);
   EXPECT_GT((Tip(m, open, "thumb") - Tip(m, open, "index")).norm(), 0.05);  // opens around it
-  EXPECT_LT((0.5 * (Tip(m, closed, "thumb") + Tip(m, closed, "index")) - g.X_PG.translation()).norm(), 0.02);
+  EXPECT_LT((0.5 * (Tip(m, closed, "thumb") + Tip(m, closed, "index")) - g.X_HG.translation()).norm(), 0.02);
 }
 
 TEST(HumanHand, ChuckGripBringsThumbIndexAndMiddleTipsTogether) {
@@ -133,8 +133,8 @@ TEST(HumanHand, PowerGripsCloseTheFingersAroundTheGcp) {
     const auto closed = LinkPoses(m, Eigen::Isometry3d::Identity(), g.q_closed);
     double sum_open = 0, sum_closed = 0;
     for (const std::string f : {"index", "middle", "ring", "little"}) {
-      const double d_open = (Tip(m, open, f) - g.X_PG.translation()).norm();
-      const double d_closed = (Tip(m, closed, f) - g.X_PG.translation()).norm();
+      const double d_open = (Tip(m, open, f) - g.X_HG.translation()).norm();
+      const double d_closed = (Tip(m, closed, f) - g.X_HG.translation()).norm();
       sum_open += d_open / 4;
       sum_closed += d_closed / 4;
       EXPECT_LT(d_closed, 0.08) << name << " " << f;
@@ -153,12 +153,12 @@ TEST(HumanHand, EveryGripClosesTowardItsGcp) {
     const auto closed = LinkPoses(m, Eigen::Isometry3d::Identity(), g.q_closed);
     double mean_open = 0, mean_closed = 0;
     for (const std::string& f : m.fingers()) {
-      mean_open += (Tip(m, open, f) - g.X_PG.translation()).norm() / 5;
-      mean_closed += (Tip(m, closed, f) - g.X_PG.translation()).norm() / 5;
+      mean_open += (Tip(m, open, f) - g.X_HG.translation()).norm() / 5;
+      mean_closed += (Tip(m, closed, f) - g.X_HG.translation()).norm() / 5;
     }
     EXPECT_LT(mean_closed, mean_open - 0.01) << g.name;
-    EXPECT_LE((Tip(m, closed, "thumb") - g.X_PG.translation()).norm(),
-              (Tip(m, open, "thumb") - g.X_PG.translation()).norm() + 1e-9) << g.name;
+    EXPECT_LE((Tip(m, closed, "thumb") - g.X_HG.translation()).norm(),
+              (Tip(m, open, "thumb") - g.X_HG.translation()).norm() + 1e-9) << g.name;
   }
 }
 
@@ -174,8 +174,8 @@ TEST(HumanHand, LeftHandIsTheMirrorImageOfTheRightHand) {
       EXPECT_TRUE(Xl[i].translation().isApprox(M * Xr[i].translation(), 1e-12)) << r.links()[i].name;
       EXPECT_TRUE(Xl[i].linear().isApprox(M * Xr[i].linear() * M, 1e-12));
     }
-    EXPECT_TRUE(l.GetGrip(g.name).X_PG.translation().isApprox(M * g.X_PG.translation(), 1e-12));
-    EXPECT_TRUE(ApproachDirection(l.GetGrip(g.name).X_PG).isApprox(M * ApproachDirection(g.X_PG), 1e-12));
+    EXPECT_TRUE(l.GetGrip(g.name).X_HG.translation().isApprox(M * g.X_HG.translation(), 1e-12));
+    EXPECT_TRUE(ApproachDirection(l.GetGrip(g.name).X_HG).isApprox(M * ApproachDirection(g.X_HG), 1e-12));
     EXPECT_TRUE(SelfCollisions(l, g.q_closed, 0.0).empty()) << g.name;
   }
   // flexion still curls toward the palm (+z) in the left hand
@@ -221,8 +221,8 @@ TEST(HumanHand, LengthAndBreadthScaleIndependently) {
   // joints on the palm (CMCs) move with (breadth, length, breadth) in the palm frame
   for (int j = 0; j < r.num_dofs(); ++j) {
     if (r.dofs()[j].parent_link != 0) continue;
-    const Eigen::Vector3d p = r.dofs()[j].X_PJ.translation();
-    EXPECT_TRUE(s.dofs()[j].X_PJ.translation().isApprox(Eigen::Vector3d(kb * p.x(), kl * p.y(), kb * p.z()), 1e-12));
+    const Eigen::Vector3d p = r.dofs()[j].X_LJ.translation();
+    EXPECT_TRUE(s.dofs()[j].X_LJ.translation().isApprox(Eigen::Vector3d(kb * p.x(), kl * p.y(), kb * p.z()), 1e-12));
   }
   for (const Grip& g : s.grips()) EXPECT_TRUE(SelfCollisions(s, g.q_closed, 0.0).empty()) << g.name;
 }

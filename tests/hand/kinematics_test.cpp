@@ -145,9 +145,9 @@ TEST(GripConfiguration, InterpolatesEachFingerOnItsOwn) {
 TEST(GcpPose, ApproachIsHalfwayBetweenYAndZAndFollowsThePalm) {
   const HandModel m = Toy();
   const Grip& g = m.GetGrip("Toy Grip");
-  EXPECT_TRUE(ApproachDirection(g.X_PG).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
-  EXPECT_TRUE(g.X_PG.linear().col(0).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
-  EXPECT_NEAR(g.X_PG.linear().determinant(), 1.0, 1e-12);
+  EXPECT_TRUE(ApproachDirection(g.X_HG).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_TRUE(g.X_HG.linear().col(0).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_NEAR(g.X_HG.linear().determinant(), 1.0, 1e-12);
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   X_WP.translation() = Eigen::Vector3d(0, 0, 1);
   EXPECT_TRUE(GcpPose(g, X_WP).translation().isApprox(Eigen::Vector3d(0.15, 0, 1.02), 1e-12));

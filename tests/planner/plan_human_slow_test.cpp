@@ -18,7 +18,7 @@ using Eigen::Vector3d;
 
 PlanRequest CylinderTop(sim::QueryMode mode, int grasps) {
   PlanRequest r;
-  r.part_mesh_O = testing::Cylinder(0.035, 0.12, 48, 4);
+  r.part_mesh_P = testing::Cylinder(0.035, 0.12, 48, 4);
   r.grip = "Spherical Grip";
   r.approach.point_W = Vector3d(0.005, 0, 0.2);  // off the axis: see plan_scenes_slow_test
   r.settings.grasps = grasps;
@@ -45,7 +45,7 @@ TEST(HumanHandPlan, SphericalGripOnACylinderTopFindsForceClosureGrasps) {
   }
   // no link penetrates the part
   sim::CollisionWorld world;
-  world.AddMesh(sim::CollisionMesh::Build(r.part_mesh_O), Isometry3d::Identity());
+  world.AddMesh(sim::CollisionMesh::Build(r.part_mesh_P), Isometry3d::Identity());
   const auto X_WL = hand::LinkPoses(hand, best.X_WH(), best.joints);
   for (const hand::PlacedShape& ps : hand::ShapePoses(hand, X_WL)) {
     const auto c = world.Closest(hand.links()[ps.link].shapes[ps.shape].shape, ps.X_WS, 0, 1e-3);

@@ -54,7 +54,7 @@ hand::HandModel Gripper() {
       d.finger = finger;
       d.parent_link = k == 0 ? 0 : static_cast<int>(links.size()) - 1;
       d.child_link = static_cast<int>(links.size());
-      d.X_PJ = Translation(k == 0 ? Vector3d(x, 0, 0.006) : Vector3d(0, 0, 0.04));
+      d.X_LJ = Translation(k == 0 ? Vector3d(x, 0, 0.006) : Vector3d(0, 0, 0.04));
       d.axis_J = axis;
       d.lower = -0.5;
       d.upper = 1.6;
@@ -75,17 +75,17 @@ hand::HandModel Gripper() {
   grip.name = "Pinch";
   grip.q_open = Eigen::VectorXd::Constant(4, -0.3);
   grip.q_closed = Eigen::VectorXd::Constant(4, 1.2);
-  grip.X_PG = Isometry3d::Identity();
-  grip.X_PG.linear() = Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitX()).toRotationMatrix();
-  grip.X_PG.translation() = Vector3d(0, 0, 0.04);
+  grip.X_HG = Isometry3d::Identity();
+  grip.X_HG.linear() = Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitX()).toRotationMatrix();
+  grip.X_HG.translation() = Vector3d(0, 0, 0.04);
   grip.finger_order = {"left", "right"};
   return hand::HandModel("gripper", hand::Side::kRight, hand::HandSize{}, links, dofs, {grip}, {});
 }
 
 PlanRequest BoxRequest(double half_width, double half_depth = 0.02) {
   PlanRequest r;
-  r.part_mesh_O = Box(half_width, half_depth, 0.03);
-  r.X_WO = Isometry3d::Identity();
+  r.part_mesh_P = Box(half_width, half_depth, 0.03);
+  r.X_WP = Isometry3d::Identity();
   r.grip = "Pinch";
   r.approach.point_W = Vector3d(0, 0, 0.1);
   r.settings.grasps = 8;
@@ -142,7 +142,7 @@ TEST(Planner, StartsTheOpenHandClearOfThePartWithTheGcpOnTheApproachLine) {
       X_WG.linear() = GcpRotation(planner.approach().d_W, roll);
       X_WG.translation() = planner.approach().p_W - planner.start_distance() * planner.approach().d_W;
       GraspResult start;
-      const Isometry3d X_WH = X_WG * grip.X_PG.inverse();
+      const Isometry3d X_WH = X_WG * grip.X_HG.inverse();
       start.p_WH = X_WH.translation();
       start.q_WH = Eigen::Quaterniond(X_WH.linear());
       start.joints = grip.q_open;

@@ -113,8 +113,8 @@ double DistanceToTriangles(const Obstacle& o, const std::vector<int>& which, con
   for (int t : which) {
     const Vector3i& f = o.mesh.triangles[t];
     // sample densely enough for a lower bound: distance to the triangle's bounding sphere
-    const Vector3d a = o.X_WO * o.mesh.vertices[f[0]], b = o.X_WO * o.mesh.vertices[f[1]],
-                   c = o.X_WO * o.mesh.vertices[f[2]];
+    const Vector3d a = o.X_WB * o.mesh.vertices[f[0]], b = o.X_WB * o.mesh.vertices[f[1]],
+                   c = o.X_WB * o.mesh.vertices[f[2]];
     const Vector3d m = (a + b + c) / 3;
     const double r = std::max({(a - m).norm(), (b - m).norm(), (c - m).norm()});
     const double s = std::clamp((m - p).dot(d), 0.0, len);
@@ -162,7 +162,7 @@ TEST(PointwiseShortestDistance, EqualsDistanceToALargeTiltedPlane) {
   params.range = 10;
   const std::vector<double> psd = PointwiseShortestDistance(PointsOnly(points), {X_WP}, {plane}, params);
   for (size_t i = 0; i < points.size(); ++i) {
-    const double d = std::abs(n_W.dot(X_WP * points[i] - plane.X_WO.translation()));
+    const double d = std::abs(n_W.dot(X_WP * points[i] - plane.X_WB.translation()));
     EXPECT_NEAR(psd[i], d, 1e-12) << i;
   }
 }
@@ -196,7 +196,7 @@ TEST(EnvironmentClearance, EqualsTheDistanceToAWallTheNormalPointsAt) {
     for (double v : ec) EXPECT_NEAR(v, d, 1e-12);
     // the same after moving part and wall together
     const Isometry3d X = Pose({1, 2, 3}, Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()));
-    const Obstacle moved{wall.mesh, X * wall.X_WO};
+    const Obstacle moved{wall.mesh, X * wall.X_WB};
     for (double v : EnvironmentClearance(part, {X}, {moved})) EXPECT_NEAR(v, d, 1e-9);
   }
 }
@@ -268,8 +268,8 @@ TEST(EnvironmentClearanceCone, ReachesATiltedWallAlongTheRayClosestToItsNormal) 
   const Eigen::AngleAxisd tilt(-beta, Vector3d::UnitZ());
   const Vector3d m_W = tilt * Vector3d::UnitX();
   Obstacle wall{Square(50), Isometry3d::Identity()};
-  wall.X_WO.linear() = (tilt * Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY())).toRotationMatrix();
-  wall.X_WO.translation() = h * m_W;
+  wall.X_WB.linear() = (tilt * Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY())).toRotationMatrix();
+  wall.X_WB.translation() = h * m_W;
   const TriangleMesh part = PointsOnly({Vector3d::Zero()});
   const std::vector<Vector3d> n_P = {Vector3d::UnitX()};
   FeasibilityParams single, cone;

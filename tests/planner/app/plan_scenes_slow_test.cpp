@@ -67,13 +67,13 @@ TEST(CylinderScene, SphericalGripOnTheTopIsMostlyForceClosureAndTheBestGraspTouc
   ASSERT_TRUE(best.usable()) << best.rejection;
   EXPECT_GE(best.contacts.size(), 4u);
   sim::CollisionWorld world;
-  world.AddMesh(sim::CollisionMesh::Build(plan.request.part_mesh_O), plan.request.X_WO);
+  world.AddMesh(sim::CollisionMesh::Build(plan.request.part_mesh_P), plan.request.X_WP);
   for (const Contact& c : best.contacts) {
     // on the part's surface: the point is on the mesh, the normal is the inward face normal
-    const Vector3d p_O = plan.request.X_WO.inverse() * c.p_W;
-    const double radial = std::hypot(p_O.x(), p_O.y());
-    const double off = std::min({std::abs(radial - 0.035), std::abs(p_O.z()), std::abs(p_O.z() - 0.15)});
-    EXPECT_LT(off, 2e-3) << c.link << " at " << p_O.transpose();
+    const Vector3d p_P = plan.request.X_WP.inverse() * c.p_W;
+    const double radial = std::hypot(p_P.x(), p_P.y());
+    const double off = std::min({std::abs(radial - 0.035), std::abs(p_P.z()), std::abs(p_P.z() - 0.15)});
+    EXPECT_LT(off, 2e-3) << c.link << " at " << p_P.transpose();
   }
   const double tol = plan.request.settings.contact_tolerance;
   EXPECT_GT(HandClearance(plan.hand, best, world, 0), -tol);
@@ -118,9 +118,9 @@ TEST(CemBoxScene, CylindricalPowerGripFindsUsableGraspsAndChecksEveryPathPose) {
       EXPECT_FALSE(g.rejection.empty());
       continue;
     }
-    for (const Eigen::Isometry3d& X_WO : plan.request.assembly_path) {
+    for (const Eigen::Isometry3d& X_WP : plan.request.assembly_path) {
       GraspResult moved = g;
-      const Eigen::Isometry3d X_WH = X_WO * plan.request.X_WO.inverse() * g.X_WH();
+      const Eigen::Isometry3d X_WH = X_WP * plan.request.X_WP.inverse() * g.X_WH();
       moved.p_WH = X_WH.translation();
       moved.q_WH = Eigen::Quaterniond(X_WH.linear());
       for (int i = 0; i < world.num_meshes(); ++i)

@@ -41,10 +41,10 @@ TEST(FrictionConeWrenches, EdgesHaveUnitNormalComponentAndTangentialPartMu) {
   Contact c;
   c.p_W = {0.1, -0.2, 0.3};
   c.n_W = Eigen::Vector3d(0.3, -0.4, 0.8).normalized();
-  const Eigen::Vector3d p_WO(0.05, 0.0, -0.1);
+  const Eigen::Vector3d p_WT(0.05, 0.0, -0.1);
   const double mu = 0.7;
   const double r = 0.25;
-  const std::vector<Wrench> w = FrictionConeWrenches(c, p_WO, mu, 8, r);
+  const std::vector<Wrench> w = FrictionConeWrenches(c, p_WT, mu, 8, r);
   ASSERT_EQ(w.size(), 8u);
   for (const Wrench& wk : w) {
     const Eigen::Vector3d f = wk.head<3>();
@@ -52,7 +52,7 @@ TEST(FrictionConeWrenches, EdgesHaveUnitNormalComponentAndTangentialPartMu) {
     // the half-angle of the pyramid's edges is atan(mu), not 45 degrees (Simox's bug)
     EXPECT_NEAR((f - c.n_W).norm(), mu, 1e-15);
     EXPECT_NEAR(std::acos(f.normalized().dot(c.n_W)), std::atan(mu), 1e-12);
-    const Eigen::Vector3d torque = (c.p_W - p_WO).cross(f) / r;
+    const Eigen::Vector3d torque = (c.p_W - p_WT).cross(f) / r;
     EXPECT_LT((wk.tail<3>() - torque).norm(), 1e-15);
   }
 }

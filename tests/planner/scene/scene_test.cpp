@@ -78,7 +78,7 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.5);
   EXPECT_EQ(s.quality.edges, 8);
   EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kRmax);
-  EXPECT_FALSE(s.quality.p_PO.has_value());
+  EXPECT_FALSE(s.quality.p_PT.has_value());
   EXPECT_FALSE(s.shake.enabled);  // plan shakes only when asked
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.01);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kEnvironmentClearance);
@@ -153,7 +153,7 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.7);
   EXPECT_EQ(s.quality.edges, 12);
   EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kHalfBbox);
-  EXPECT_TRUE(s.quality.p_PO->isApprox(Eigen::Vector3d(0, 0, 0.1)));
+  EXPECT_TRUE(s.quality.p_PT->isApprox(Eigen::Vector3d(0, 0, 0.1)));
   EXPECT_TRUE(s.shake.enabled);
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
   EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
@@ -188,7 +188,7 @@ TEST(SceneUnits, UnsuffixedLengthsAreScaledToMetres) {
     EXPECT_TRUE(s.part.X_WP.translation().isApprox(scale * Eigen::Vector3d(10, 20, 30)));
     EXPECT_TRUE(s.part.p_PCm->isApprox(scale * Eigen::Vector3d(1, 2, 3)));
     EXPECT_TRUE(s.approach->p_PA.isApprox(scale * Eigen::Vector3d(4, 5, 6)));
-    EXPECT_TRUE(s.quality.p_PO->isApprox(scale * Eigen::Vector3d(7, 8, 9)));
+    EXPECT_TRUE(s.quality.p_PT->isApprox(scale * Eigen::Vector3d(7, 8, 9)));
     EXPECT_TRUE(s.render.camera->eye.isApprox(scale * Eigen::Vector3d(1, 1, 1)));
   }
 }
