@@ -27,15 +27,15 @@ const graspsim::hand::HandModel& Hand() {
 
 PlanRequest BottleRequest(bool seat, bool near, int samples) {
   PlanRequest r;
-  r.part_mesh_O = graspsim::planner::testing::Bottle(64);
+  r.part_mesh_P = graspsim::planner::testing::Bottle(64);
   r.grip = "Cylindrical Power Grip";
   r.approach.point_W = Eigen::Vector3d(0.1, 0, 0.08);
   r.settings.grasps = samples;
   r.settings.threads = 1;
   r.settings.approach_mode = seat ? ApproachMode::kSeatPalm : ApproachMode::kFirstContact;
   r.settings.sample_near_good_rolls = near;
-  r.p_OCm = Eigen::Vector3d(0, 0, 0.1);
-  r.quality.torque_origin = r.p_OCm;
+  r.p_PCm = Eigen::Vector3d(0, 0, 0.1);
+  r.quality.torque_origin = r.p_PCm;
   r.quality.torque_scale = 0.15;
   return r;
 }

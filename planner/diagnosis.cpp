@@ -39,30 +39,30 @@ std::optional<std::string> DiagnoseRequest(const PlanRequest& request, const han
            " from the part's surface (more than half a hand length): it is off the part; pick a "
            "point on the part, e.g. with `graspsim color` suggestions";
   }
-  const sim::Aabb box = sim::Bounds(request.part_mesh_O);
+  const sim::Aabb box = sim::Bounds(request.part_mesh_P);
   const double largest = box.extent().maxCoeff();
   if (largest < breadth / 20) {
     return "the part is " + Mm(largest) + " across at most, far too small for a hand " +
            Mm(breadth) + " wide: use a smaller hand size or a tool, not a hand grasp";
   }
   // flat for a hand length all round the approach point: nothing for the fingers to close on
-  const Eigen::Vector3d p_O = request.X_WO.inverse() * line.p_W;
-  const Eigen::Vector3d n_O = request.X_WO.linear().transpose() * line.n_W;
-  const auto& v = request.part_mesh_O.vertices;
+  const Eigen::Vector3d p_P = request.X_WP.inverse() * line.p_W;
+  const Eigen::Vector3d n_P = request.X_WP.linear().transpose() * line.n_W;
+  const auto& v = request.part_mesh_P.vertices;
   bool flat = true;
   double reach = 0;  // farthest extent of the near surface from the point, in its plane
-  for (const auto& t : request.part_mesh_O.triangles) {
+  for (const auto& t : request.part_mesh_P.triangles) {
     const Eigen::Vector3d &a = v[t[0]], &b = v[t[1]], &c = v[t[2]];
-    if (sim::PointTriangleClosest(p_O, a, b, c).distance > length) continue;
+    if (sim::PointTriangleClosest(p_P, a, b, c).distance > length) continue;
     const Eigen::Vector3d cross = (b - a).cross(c - a);
     if (!(cross.norm() > 0)) continue;
-    if (cross.normalized().dot(n_O) < std::cos(10 * M_PI / 180)) {
+    if (cross.normalized().dot(n_P) < std::cos(10 * M_PI / 180)) {
       flat = false;
       break;
     }
     for (const Eigen::Vector3d* x : {&a, &b, &c}) {
-      const Eigen::Vector3d r = *x - p_O;
-      reach = std::max(reach, (r - r.dot(n_O) * n_O).norm());
+      const Eigen::Vector3d r = *x - p_P;
+      reach = std::max(reach, (r - r.dot(n_P) * n_P).norm());
     }
   }
   if (flat && reach >= length) {

@@ -44,24 +44,24 @@ bool IsPalmLink(const hand::HandModel& hand, int link) {
          hand.links()[link].name.find("metacarpal") != std::string::npos;
 }
 
-PartSurface::PartSurface(const sim::TriangleMesh& mesh_O) {
-  for (const auto& t : mesh_O.triangles) {
-    const Vector3d& a = mesh_O.vertices[t[0]];
-    const Vector3d& b = mesh_O.vertices[t[1]];
-    const Vector3d& c = mesh_O.vertices[t[2]];
+PartSurface::PartSurface(const sim::TriangleMesh& mesh_P) {
+  for (const auto& t : mesh_P.triangles) {
+    const Vector3d& a = mesh_P.vertices[t[0]];
+    const Vector3d& b = mesh_P.vertices[t[1]];
+    const Vector3d& c = mesh_P.vertices[t[2]];
     const Vector3d cross = (b - a).cross(c - a);
     const double twice_area = cross.norm();
     if (!(twice_area > 0)) continue;
-    centroid_O_.push_back((a + b + c) / 3);
-    normal_O_.push_back(cross / twice_area);
+    centroid_P_.push_back((a + b + c) / 3);
+    normal_P_.push_back(cross / twice_area);
     area_.push_back(0.5 * twice_area);
   }
 }
 
-std::pair<Vector3d, double> PartSurface::LocalAxis(const Vector3d& p_O, double radius) const {
+std::pair<Vector3d, double> PartSurface::LocalAxis(const Vector3d& p_P, double radius) const {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < area_.size(); ++i)
-    if ((centroid_O_[i] - p_O).norm() <= radius) m += area_[i] * normal_O_[i] * normal_O_[i].transpose();
+    if ((centroid_P_[i] - p_P).norm() <= radius) m += area_[i] * normal_P_[i] * normal_P_[i].transpose();
   if (!(m.trace() > 0)) return {Vector3d::UnitZ(), 0.0};
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);  // ascending eigenvalues
   const Eigen::Vector3d lambda = eig.eigenvalues();
@@ -118,8 +118,8 @@ Naturalness ScoreNaturalness(const NaturalInput& in) {
     } else {
       centre /= static_cast<double>(in.contacts->size());
       const double radius = 0.25 * hand.size().length_m;
-      const auto [axis_O, elongation] = in.part->LocalAxis(in.X_WO.inverse() * centre, radius);
-      const Vector3d axis_W = in.X_WO.linear() * axis_O;
+      const auto [axis_P, elongation] = in.part->LocalAxis(in.X_WP.inverse() * centre, radius);
+      const Vector3d axis_W = in.X_WP.linear() * axis_P;
       const double along = std::abs(axis_W.dot(FlexionAxis(hand, X_WL)));
       const double across = std::clamp((along - kWrapZero) / (1 - kWrapZero), 0.0, 1.0);
       out.wrap = 1 - elongation * (1 - across);

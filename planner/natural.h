@@ -59,20 +59,20 @@ bool IsPalmLink(const hand::HandModel& hand, int link);
 /// The part's surface as area-weighted triangle normals, for the local axis.
 class PartSurface {
  public:
-  /// From an outward-oriented mesh in the part frame O (m).
-  explicit PartSurface(const sim::TriangleMesh& mesh_O);
-  /// Local axis of the part near p_O (part frame) within `radius` (m): the unit direction least
+  /// From an outward-oriented mesh in the part frame P (m).
+  explicit PartSurface(const sim::TriangleMesh& mesh_P);
+  /// Local axis of the part near p_P (part frame) within `radius` (m): the unit direction least
   /// along the surface normals there (smallest eigenvector of sum area n n^T), and its
   /// elongation 1 - lambda_min / lambda_mid in [0, 1] (1 for a cylinder, 0 for a ball or when no
   /// triangle is near).
-  std::pair<Eigen::Vector3d, double> LocalAxis(const Eigen::Vector3d& p_O, double radius) const;
+  std::pair<Eigen::Vector3d, double> LocalAxis(const Eigen::Vector3d& p_P, double radius) const;
 
  private:
-  std::vector<Eigen::Vector3d> centroid_O_, normal_O_;
+  std::vector<Eigen::Vector3d> centroid_P_, normal_P_;
   std::vector<double> area_;
 };
 
-/// What the score needs of one grasp (world frame W, the part at X_WO).
+/// What the score needs of one grasp (world frame W, the part at X_WP).
 struct NaturalInput {
   const hand::HandModel* hand = nullptr;
   const hand::Grip* grip = nullptr;
@@ -81,7 +81,7 @@ struct NaturalInput {
   const std::vector<Contact>* contacts = nullptr;
   double palm_gap = 0;             ///< m: distance from the palm links to the part (>= 0)
   const PartSurface* part = nullptr;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
 };
 
 /// The human-likeness of a grasp. Throws std::invalid_argument when hand, grip, contacts or

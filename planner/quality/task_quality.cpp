@@ -10,7 +10,7 @@
 
 namespace graspsim::planner {
 
-std::vector<Eigen::Vector3d> GravityAlongPath(const Eigen::Isometry3d& X_WO_grasp,
+std::vector<Eigen::Vector3d> GravityAlongPath(const Eigen::Isometry3d& X_WP_grasp,
                                               const std::vector<Eigen::Isometry3d>& path,
                                               const Eigen::Vector3d& g_W) {
   if (!g_W.allFinite() || !(g_W.norm() > 0))
@@ -20,15 +20,15 @@ std::vector<Eigen::Vector3d> GravityAlongPath(const Eigen::Isometry3d& X_WO_gras
   std::vector<Eigen::Vector3d> out;
   out.reserve(path.size());
   // gravity in the part frame at pose k, expressed back in the world at the grasp pose
-  for (const Eigen::Isometry3d& X_WO_k : path)
-    out.push_back(X_WO_grasp.linear() * (X_WO_k.linear().transpose() * u_W));
+  for (const Eigen::Isometry3d& X_WP_k : path)
+    out.push_back(X_WP_grasp.linear() * (X_WP_k.linear().transpose() * u_W));
   return out;
 }
 
 TaskQuality EvaluateTaskQuality(const std::vector<Contact>& contacts, const QualityParams& params,
-                                const Eigen::Vector3d& p_WC, const TaskLoads& loads) {
+                                const Eigen::Vector3d& p_WCm, const TaskLoads& loads) {
   ValidateQualityParams(params);
-  if (!p_WC.allFinite()) throw InputError("task quality: centre of mass must be finite");
+  if (!p_WCm.allFinite()) throw InputError("task quality: centre of mass must be finite");
   TaskQuality out;
   if (!loads.gravity_W.empty()) out.gravity_load = 0.0;
   if (!loads.wrenches.empty()) out.wrench_scale = 0.0;
@@ -39,7 +39,7 @@ TaskQuality EvaluateTaskQuality(const std::vector<Contact>& contacts, const Qual
   if (!EvaluateGrasp(contacts, cheap).force_closure) return out;
 
   // the wrench the hand must exert: against the weight (up), at the centre of mass
-  const Eigen::Vector3d d = (p_WC - params.torque_origin) / params.torque_scale;
+  const Eigen::Vector3d d = (p_WCm - params.torque_origin) / params.torque_scale;
   std::vector<Wrench> directions;
   for (const Eigen::Vector3d& g : loads.gravity_W) {
     const Eigen::Vector3d up = -g.normalized();

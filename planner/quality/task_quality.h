@@ -8,9 +8,9 @@
 // Both use the hull of QualityParams' friction pyramids (normal component 1 per edge), so a
 // value v means: with total normal force F over all contacts the grasp resists v * F of that load.
 //
-//   planner::TaskLoads loads = planner::GravityAlongPath(X_WO, path, {0, 0, -1});
+//   planner::TaskLoads loads = planner::GravityAlongPath(X_WP, path, {0, 0, -1});
 //   loads.wrenches = task_wrenches_W;
-//   planner::TaskQuality q = planner::EvaluateTaskQuality(contacts, params, p_WC, loads);
+//   planner::TaskQuality q = planner::EvaluateTaskQuality(contacts, params, p_WCm, loads);
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -37,11 +37,11 @@ struct TaskLoads {
   std::vector<TaskWrench> wrenches;
 };
 
-/// The gravity directions of a path in the frame of the grasp: with the part at X_WO_grasp when
-/// grasped and at X_WO_k at pose k, the world's gravity g_W (any length > 0) pulls along
+/// The gravity directions of a path in the frame of the grasp: with the part at X_WP_grasp when
+/// grasped and at X_WP_k at pose k, the world's gravity g_W (any length > 0) pulls along
 /// R_grasp R_k^T g_W / |g_W| relative to the grasped part. An empty path gives the grasp pose
 /// alone. Throws InputError for a zero or non-finite g_W.
-std::vector<Eigen::Vector3d> GravityAlongPath(const Eigen::Isometry3d& X_WO_grasp,
+std::vector<Eigen::Vector3d> GravityAlongPath(const Eigen::Isometry3d& X_WP_grasp,
                                               const std::vector<Eigen::Isometry3d>& path,
                                               const Eigen::Vector3d& g_W);
 
@@ -57,9 +57,9 @@ struct TaskQuality {
 };
 
 /// Task quality of the grasp: one full hull of the contacts' pyramid wrenches, then a ray from
-/// the origin per load (RayScales). p_WC is the part's centre of mass at the grasp (m). Throws
-/// InputError for invalid params (ValidateQualityParams) or a non-finite p_WC.
+/// the origin per load (RayScales). p_WCm is the part's centre of mass at the grasp (m). Throws
+/// InputError for invalid params (ValidateQualityParams) or a non-finite p_WCm.
 TaskQuality EvaluateTaskQuality(const std::vector<Contact>& contacts, const QualityParams& params,
-                                const Eigen::Vector3d& p_WC, const TaskLoads& loads);
+                                const Eigen::Vector3d& p_WCm, const TaskLoads& loads);
 
 }  // namespace graspsim::planner

@@ -58,7 +58,7 @@ PlanRequest BoxOnTable(const hand::HandModel& hand) {
   (void)hand;
   PlanRequest r;
   // a kettle-sized box standing on a table whose top is at z = 0
-  r.part_mesh_O = testing::Box(0.1, 0.1, 0.1, Vector3d(0, 0, 0.1));
+  r.part_mesh_P = testing::Box(0.1, 0.1, 0.1, Vector3d(0, 0, 0.1));
   r.obstacles.push_back({"table", testing::Box(1.0, 1.0, 0.02, Vector3d(0, 0, -0.02)),
                          Isometry3d::Identity()});
   r.grip = "Closed Hand";
@@ -100,27 +100,27 @@ TEST(Plan, StopsBeforeSamplingWhenTheApproachPointIsOffThePart) {
 TEST(DiagnoseRequest, FindsAPartFarTooSmallOrFarTooLargeForTheHand) {
   const hand::HandModel hand = hand::BuiltInHand("human");
   PlanRequest r;
-  r.part_mesh_O = testing::Box(0.001, 0.001, 0.001);
+  r.part_mesh_P = testing::Box(0.001, 0.001, 0.001);
   r.approach.point_W = Vector3d(0, 0, 0.01);
-  ApproachLine line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
+  ApproachLine line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
   auto d = DiagnoseRequest(r, hand, line);
   ASSERT_TRUE(d);
   EXPECT_THAT(*d, HasSubstr("far too small"));
   // the middle of a 1 m wide face
-  r.part_mesh_O = testing::Box(0.5, 0.5, 0.5);
+  r.part_mesh_P = testing::Box(0.5, 0.5, 0.5);
   r.approach.point_W = Vector3d(0, 0, 0.52);
-  line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
+  line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
   d = DiagnoseRequest(r, hand, line);
   ASSERT_TRUE(d);
   EXPECT_THAT(*d, HasSubstr("far too large"));
   // near its edge there is something to hold
   r.approach.point_W = Vector3d(0.45, 0, 0.52);
-  line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
+  line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
   EXPECT_FALSE(DiagnoseRequest(r, hand, line));
   // a handle-sized box is fine
-  r.part_mesh_O = testing::Box(0.015, 0.015, 0.06);
+  r.part_mesh_P = testing::Box(0.015, 0.015, 0.06);
   r.approach.point_W = Vector3d(0.05, 0, 0);
-  line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
+  line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
   EXPECT_FALSE(DiagnoseRequest(r, hand, line));
 }
 

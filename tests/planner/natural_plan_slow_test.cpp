@@ -26,14 +26,14 @@ struct Handle {
 
 PlanRequest HandleRequest(const Handle& h) {
   PlanRequest r;
-  r.part_mesh_O = h.mesh;
+  r.part_mesh_P = h.mesh;
   r.grip = "Cylindrical Power Grip";
   r.approach.point_W = Vector3d(0.1, 0, h.grasp_z);  // from the side, across the handle
   r.settings.grasps = 400;
   r.settings.threads = 2;
   r.settings.rank_by = RankBy::kNatural;
-  r.p_OCm = Vector3d(0, 0, 0.5 * h.top);
-  r.quality.torque_origin = r.p_OCm;
+  r.p_PCm = Vector3d(0, 0, 0.5 * h.top);
+  r.quality.torque_origin = r.p_PCm;
   r.quality.torque_scale = 0.5 * h.top + 0.03;
   return r;
 }

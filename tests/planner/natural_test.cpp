@@ -65,16 +65,16 @@ TEST(Naturalness, WrapIsHighWhenTheFingersCurlRoundTheAxisAndLowWhenTheyLieAlong
   NaturalInput in = f.Input("Cylindrical Power Grip");
   const Vector3d flex = FlexionAxis(f.hand, hand::LinkPoses(f.hand, in.X_WH, in.q));
   // the contact sits on the cylinder's side, half way up
-  const Vector3d p_O(0.02, 0, 0.15);
+  const Vector3d p_P(0.02, 0, 0.15);
   f.contacts = {At(Vector3d::Zero(), Vector3d(-1, 0, 0), "index_distal")};
   double wrap[2];
   for (int k = 0; k < 2; ++k) {
     // cylinder axis (part z) along the flexion axis, then across it
     const Vector3d axis_W = k == 0 ? flex : Vector3d(flex.cross(Vector3d::UnitZ()).normalized());
-    Isometry3d X_WO = Isometry3d::Identity();
-    X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis_W).toRotationMatrix();
-    in.X_WO = X_WO;
-    f.contacts[0].p_W = X_WO * p_O;
+    Isometry3d X_WP = Isometry3d::Identity();
+    X_WP.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis_W).toRotationMatrix();
+    in.X_WP = X_WP;
+    f.contacts[0].p_W = X_WP * p_P;
     wrap[k] = *ScoreNaturalness(in).wrap;
   }
   EXPECT_GT(wrap[0], 0.98);
