@@ -92,7 +92,9 @@ std::optional<std::string> DiagnoseRejections(const std::vector<GraspResult>& fi
            samples + ": raise planner.standoff_mm or move the approach point";
   }
   if (StartsWith(kind, "collides with obstacle ")) {
-    const std::string name = "'" + ObstacleName(kind) + "'";
+    // (quoted by append: GCC 12's -Wrestrict misfires on "'" + std::string + "'")
+    std::string name = "'";
+    name.append(ObstacleName(kind)).append("'");
     if (kind.find(" at the start of the approach") != std::string::npos)
       return "the open " + grip + " collides with " + name +
              " at the start pose for every roll tried " + samples + ": approach from farther from " +
