@@ -32,7 +32,10 @@ std::string UnitNameForScale(double scale) {
 // Throws the check's error (or its unusability) as an InputError naming the file and, for an
 // obstacle, the scene line that names it.
 void RequireUsable(const MeshCheck& check, const planner::SceneSpec& scene, int line) {
-  if (!check.prepared) throw InputError(check.error);
+  if (!check.prepared) {
+    if (line > 0) throw InputError(scene.file, line, check.role + " '" + check.name + "': " + check.error);
+    throw InputError(check.error);
+  }
   if (!check.prepared->report.usable()) {
     const std::string what = check.path + ": the " + check.role +
                              " mesh is not usable (no triangle with area is left after repair, "
