@@ -3,9 +3,7 @@
 #include <cctype>
 
 namespace graspsim::hand {
-namespace {
-
-std::string Normalised(const std::string& s) {
+std::string NormalisedName(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == ' ' || c == '_' || c == '-') continue;
@@ -13,8 +11,6 @@ std::string Normalised(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 const std::vector<HandSizePercentile>& HandSizePercentiles() {
   // ANSUR II (Gordon et al. 2014, the 2012 survey of US Army personnel, NATICK/TR-15/007):
@@ -36,9 +32,9 @@ const std::vector<std::string>& GripNames() {
 }
 
 std::string CanonicalGripName(const std::string& name) {
-  const std::string n = Normalised(name);
+  const std::string n = NormalisedName(name);
   for (const std::string& g : GripNames()) {
-    if (Normalised(g) == n) return g;
+    if (NormalisedName(g) == n) return g;
   }
   return "";
 }

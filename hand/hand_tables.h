@@ -25,6 +25,10 @@ const std::vector<HandSizePercentile>& HandSizePercentiles();
 /// The nine grip names of the paper, in its order.
 const std::vector<std::string>& GripNames();
 
+/// A name for comparison: lower case, spaces, '_' and '-' dropped ("Spherical_Grip" ->
+/// "sphericalgrip").
+std::string NormalisedName(const std::string& name);
+
 /// Canonical grip name for a name or alias ("Spherical Grip", "spherical_grip",
 /// "spherical-grip", "SPHERICAL GRIP"); empty when it names none of the nine.
 std::string CanonicalGripName(const std::string& name);

@@ -17,13 +17,6 @@
 namespace graspsim::sim {
 namespace {
 
-// "path: what" (built with += : GCC 12 warns falsely about "literal" + std::string&&).
-InputError FileError(const std::string& path, const std::string& what) {
-  std::string message = path;
-  message += ": ";
-  message += what;
-  return InputError(message);
-}
 
 // removes the temporary unless released
 class TemporaryFile {
@@ -43,7 +36,7 @@ class TemporaryFile {
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::filesystem::path target(path);
   if (target.filename().empty()) {
-    throw FileError(path, "cannot write (was a folder name, expected a file name)");
+    throw InputError(path, 0, "cannot write (was a folder name, expected a file name)");
   }
   // O_EXCL makes the temporary's name ours alone; mode 0666 lets the umask decide as usual
   static std::atomic<unsigned> counter{0};
@@ -64,7 +57,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   if (fd < 0) {
     const std::string folder =
         target.parent_path().empty() ? std::string(".") : target.parent_path().string();
-    throw FileError(path, "cannot write (" + std::string(std::strerror(errno)) + " in folder " +
+    throw InputError(path, 0, "cannot write (" + std::string(std::strerror(errno)) + " in folder " +
                               folder + ", expected an existing writable folder)");
   }
   TemporaryFile guard(temp_name);
@@ -76,7 +69,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     if (n <= 0) {
       const std::string reason = n < 0 ? std::strerror(errno) : "nothing written";
       ::close(fd);
-      throw FileError(path, "cannot write (" + reason + ", expected space on the device)");
+      throw InputError(path, 0, "cannot write (" + reason + ", expected space on the device)");
     }
     data += n;
     left -= static_cast<std::size_t>(n);
@@ -84,11 +77,11 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   const bool synced = ::fsync(fd) == 0;
   const int sync_errno = errno;
   if (::close(fd) != 0 || !synced) {
-    throw FileError(path, "cannot write (" + std::string(std::strerror(synced ? errno : sync_errno)) +
+    throw InputError(path, 0, "cannot write (" + std::string(std::strerror(synced ? errno : sync_errno)) +
                               ", expected space on the device)");
   }
   if (std::rename(temp_name.c_str(), path.c_str()) != 0) {
-    throw FileError(path, "cannot replace the file (" + std::string(std::strerror(errno)) + ")");
+    throw InputError(path, 0, "cannot replace the file (" + std::string(std::strerror(errno)) + ")");
   }
   guard.Release();
 }
@@ -98,7 +91,7 @@ std::string ReadWholeFile(const std::string& path) {
     return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the file for reading");
+  if (!in) throw InputError(path, 0, "cannot open the file for reading");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

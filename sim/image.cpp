@@ -85,18 +85,11 @@ void Image::Blit(const Image& src, int x, int y) {
 
 namespace {
 
-// "path: what" (built with += : GCC 12 warns falsely about "literal" + std::string&&).
-InputError FileError(const std::string& path, const std::string& what) {
-  std::string message = path;
-  message += ": ";
-  message += what;
-  return InputError(message);
-}
 
 }  // namespace
 
 void WritePng(const Image& image, const std::string& path) {
-  if (image.empty()) throw FileError(path, "cannot write an empty image (was 0 x 0)");
+  if (image.empty()) throw InputError(path, 0, "cannot write an empty image (was 0 x 0)");
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;
@@ -115,7 +108,7 @@ void WritePng(const Image& image, const std::string& path) {
   }
   const std::string png_message = png.message;
   png_image_free(&png);
-  if (!ok) throw FileError(path, "cannot encode PNG (was: " + png_message + ")");
+  if (!ok) throw InputError(path, 0, "cannot encode PNG (was: " + png_message + ")");
   bytes.resize(size);
   WriteFileAtomically(path, bytes);
 }
@@ -127,7 +120,7 @@ Image ReadPng(const std::string& path) {
   if (!png_image_begin_read_from_file(&png, path.c_str())) {
     const std::string message = png.message;
     png_image_free(&png);
-    throw FileError(path, "cannot read PNG (was: " + message + ")");
+    throw InputError(path, 0, "cannot read PNG (was: " + message + ")");
   }
   png.format = PNG_FORMAT_RGB;
   if (png.width == 0 || png.height == 0 || png.width > kMaxImageSide ||
@@ -136,14 +129,14 @@ Image ReadPng(const std::string& path) {
     s << "cannot read PNG (was " << png.width << " x " << png.height << ", expected at most "
       << kMaxImageSide << " pixels a side)";
     png_image_free(&png);
-    throw FileError(path, s.str());
+    throw InputError(path, 0, s.str());
   }
   Image image(static_cast<int>(png.width), static_cast<int>(png.height));
   const png_color white{255, 255, 255};
   if (!png_image_finish_read(&png, &white, image.bytes().data(), 3 * image.width(), nullptr)) {
     const std::string message = png.message;
     png_image_free(&png);
-    throw FileError(path, "cannot read PNG (was: " + message + ")");
+    throw InputError(path, 0, "cannot read PNG (was: " + message + ")");
   }
   return image;
 }

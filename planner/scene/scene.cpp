@@ -102,14 +102,6 @@ std::string Located(const std::string& file, int line, const std::string& what) 
   Fail(ctx, v.line, v.path + ": expected " + expected + " (was " + Describe(v.node) + ")");
 }
 
-std::string Normalised(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == ' ' || c == '_' || c == '-') continue;
-    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return out;
-}
 
 /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 int EditDistance(const std::string& a, const std::string& b) {
@@ -132,11 +124,11 @@ int EditDistance(const std::string& a, const std::string& b) {
 /// The closest candidate to `word` (case, spaces, '_' and '-' ignored), or "" when none is
 /// close: within an edit distance of about a third of its length, or starting with `word`.
 std::string Suggest(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string w = Normalised(word);
+  const std::string w = hand::NormalisedName(word);
   std::string best;
   int best_distance = std::numeric_limits<int>::max();
   for (const std::string& c : candidates) {
-    const std::string n = Normalised(c);
+    const std::string n = hand::NormalisedName(c);
     int d = EditDistance(w, n);
     const int limit = std::clamp(static_cast<int>(n.size()) / 3, 1, 3);
     if (d > limit && !(w.size() >= 3 && n.rfind(w, 0) == 0)) continue;
