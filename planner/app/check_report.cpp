@@ -81,7 +81,10 @@ std::string Fmt(double v) {
 }
 
 std::string FmtVec(const Eigen::Vector3d& v) {
-  return "(" + Fmt(v.x()) + ", " + Fmt(v.y()) + ", " + Fmt(v.z()) + ")";
+  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&
+  std::string s("(");
+  s.append(Fmt(v.x())).append(", ").append(Fmt(v.y())).append(", ").append(Fmt(v.z())).append(")");
+  return s;
 }
 
 void PrintMesh(std::ostream& out, const MeshCheck& c) {

@@ -138,7 +138,9 @@ TEST(PlanScene, ShakesTheBestGraspsWhenTheSceneAsks) {
   for (const planner::GraspResult& g : plan.result.grasps) {
     usable += g.usable();
     shaken += g.shake.has_value();
-    if (g.shake) EXPECT_TRUE(g.usable());
+    if (g.shake) {
+      EXPECT_TRUE(g.usable());
+    }
   }
   ASSERT_GE(usable, 2) << "the case needs two usable grasps";
   EXPECT_EQ(shaken, 2);
