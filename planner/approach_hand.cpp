@@ -13,14 +13,13 @@ std::vector<Eigen::Isometry3d> Translated(const std::vector<Eigen::Isometry3d>& 
 
 }  // namespace
 
-double ApproachHand(const PlanModel& m, const HandQuery& query,
-                    const std::vector<Eigen::Isometry3d>& X_WL0, double step) {
+Advance AdvanceUntil(const PlanModel& m, const std::vector<Eigen::Isometry3d>& X_WL0,
+                     const Blocked& blocked, double t, double t_end, double step) {
   const Eigen::Vector3d& d = m.line.d_W;
-  double t = 0;
-  while (t < m.goal) {
-    const bool far = query.FirstHit(m.all_shapes, Translated(X_WL0, t * d), m.near) < 0;
-    const double t_next = std::min(m.goal, t + (far ? m.near : step));
-    if (query.FirstHit(m.all_shapes, Translated(X_WL0, t_next * d), 0.0) < 0) {
+  while (t < t_end) {
+    const bool far = !blocked(Translated(X_WL0, t * d), m.near);
+    const double t_next = std::min(t_end, t + (far ? m.near : step));
+    if (!blocked(Translated(X_WL0, t_next * d), 0.0)) {
       t = t_next;
       continue;
     }
@@ -28,11 +27,19 @@ double ApproachHand(const PlanModel& m, const HandQuery& query,
     double lo = t, hi = t_next;
     while (hi - lo > m.tol) {
       const double mid = 0.5 * (lo + hi);
-      (query.FirstHit(m.all_shapes, Translated(X_WL0, mid * d), 0.0) < 0 ? lo : hi) = mid;
+      (blocked(Translated(X_WL0, mid * d), 0.0) ? hi : lo) = mid;
     }
-    return lo;
+    return {lo, true};
   }
-  return t;
+  return {t, false};
+}
+
+double ApproachHand(const PlanModel& m, const HandQuery& query,
+                    const std::vector<Eigen::Isometry3d>& X_WL0, double step) {
+  const Blocked any_link = [&](const std::vector<Eigen::Isometry3d>& X_WL, double margin) {
+    return query.FirstHit(m.all_shapes, X_WL, margin) >= 0;
+  };
+  return AdvanceUntil(m, X_WL0, any_link, 0, m.goal, step).t;
 }
 
 }  // namespace graspsim::planner

@@ -31,8 +31,8 @@ std::pair<std::vector<int>, double> MovedShapes(const PlanModel& m, const std::v
 std::vector<std::pair<int, int>> CloseUntilTouch(const PlanModel& m, const HandQuery& query,
                                                  const Isometry3d& X_WH,
                                                  const std::vector<int>& active,
-                                                 const VectorXd& dq, double step, VectorXd& q,
-                                                 double& s) {
+                                                 const VectorXd& q_start, const VectorXd& dq,
+                                                 double step, VectorXd& q, double& s) {
   const auto [which, speed] = MovedShapes(m, active, dq);
   if (which.empty() || speed <= 0) {
     s = 1;
@@ -40,7 +40,7 @@ std::vector<std::pair<int, int>> CloseUntilTouch(const PlanModel& m, const HandQ
   }
   const auto config = [&](double s_at) {
     VectorXd qs = q;
-    for (int j : active) qs[j] = m.grip.q_open[j] + s_at * dq[j];
+    for (int j : active) qs[j] = q_start[j] + s_at * dq[j];
     return qs;
   };
   bool far = true;
@@ -72,7 +72,9 @@ VectorXd CloseFingers(const PlanModel& m, const HandQuery& query, const Isometry
                       VectorXd q, double step) {
   const auto& dofs = m.hand.dofs();
   const auto& links = m.hand.links();
-  const VectorXd dq = m.grip.q_closed - m.grip.q_open;
+  // each finger goes from where the approach left it (q_open, or yielded by palm seating)
+  const VectorXd q_start = q;
+  const VectorXd dq = m.grip.q_closed - q_start;
   for (std::size_t f = 0; f < m.finger_dofs.size(); ++f) {
     const std::string& finger = m.grip.finger_order[f];
     std::vector<int> active;
@@ -81,7 +83,7 @@ VectorXd CloseFingers(const PlanModel& m, const HandQuery& query, const Isometry
     double s = 0;
     while (!active.empty() && s < 1) {
       const std::vector<std::pair<int, int>> touching =
-          CloseUntilTouch(m, query, X_WH, active, dq, step, q, s);
+          CloseUntilTouch(m, query, X_WH, active, q_start, dq, step, q, s);
       if (touching.empty()) break;  // reached the closed configuration
       // a touching link stops itself and the DOFs proximal to it on this finger; the remaining
       // DOFs share the interpolation parameter and go on from s

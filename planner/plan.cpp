@@ -6,6 +6,8 @@
 #include <string>
 
 #include "hand/kinematics.h"
+#include "planner/diagnosis.h"
+#include "planner/grouping.h"
 #include "planner/parallel.h"
 #include "planner/plan_stages.h"
 #include "planner/quality/quality.h"
@@ -33,7 +35,7 @@ double BoundingRadius(const sim::ConvexShape& shape) {
 }  // namespace
 
 PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
-    : request(r), hand(h), grip(h.GetGrip(r.grip)) {
+    : request(r), hand(h), grip(h.GetGrip(r.grip)), surface(r.part_mesh_P) {
   PlanModel& m = *this;
   const PlanSettings& s = request.settings;
   if (r.part_mesh_P.empty()) throw InputError("plan: the part mesh has no triangles");
@@ -76,6 +78,10 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
   m.lever.resize(dofs.size());
   for (int d = 0; d < h.num_dofs(); ++d) m.lever[d] = reach[dofs[d].child_link];
   for (const std::string& f : m.grip.finger_order) m.finger_dofs.push_back(hand::FingerDofs(h, f));
+  m.seat = PrepareSeat(m);
+  m.p_WCm = r.X_WP * r.p_PCm;
+  m.task_loads.gravity_W = GravityAlongPath(r.X_WP, r.assembly_path, r.gravity_W);
+  m.task_loads.wrenches = r.task_wrenches;
 
   // start: the GCP `standoff` before the snapped point, or farther if the open hand would then
   // reach past the plane through the part's highest point against the approach (the forward
@@ -149,6 +155,7 @@ void Score(const PlanRequest& req, GraspResult& g) {
   } else {
     QualityParams params = req.quality;
     params.need_volume = req.settings.compute_volume || req.settings.rank_by == RankBy::kVolume;
+    params.exact_nonclosure_epsilon = req.settings.exact_rejected_epsilon;
     quality = EvaluateGrasp(g.contacts, params);
     g.volume_computed = params.need_volume;
   }
@@ -192,11 +199,14 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
                                  " at the start of the approach";
     return g;
   }
-  // 2. approach, 3. close, 4. contacts and quality, 5. obstacles
-  const double t = ApproachHand(m, query, X_WL0, req.settings.step);
+  // 2. approach (power grips: on until the palm touches), 3. close, 4. contacts and quality,
+  // 5. obstacles, 6. human-likeness
+  double t = ApproachHand(m, query, X_WL0, req.settings.step);
+  VectorXd q_start = m.grip.q_open;
+  if (m.seat.enabled) t = SeatPalm(m, query, X_WH0, t, req.settings.step, q_start);
   Isometry3d X_WH = X_WH0;
   X_WH.translation() += t * m.line.d_W;
-  const VectorXd q = CloseFingers(m, query, X_WH, m.grip.q_open, req.settings.step);
+  const VectorXd q = CloseFingers(m, query, X_WH, q_start, req.settings.step);
   finish(X_WH, q, t);
   const std::vector<Isometry3d> X_WL = hand::LinkPoses(m.hand, X_WH, q);
   const double contact_distance = 2 * m.tol;
@@ -204,8 +214,83 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   Score(req, g);
   if (std::optional<std::string> why = ObstacleRejection(m, query, X_WL, contact_distance))
     g.rejection = *why;
+  if (g.usable()) ScoreUsableGrasp(m, world, X_WL, g);
   return g;
 }
+
+namespace {
+
+// Samples in rounds of diagnose_after (500 when 0): round 0 draws rolls uniformly; each later
+// round spends kNearShare of its samples near the rolls of the usable grasps found so far
+// (DrawSampleNear), so a result depends only on the finished rounds, never on the thread count.
+// Stops after round 0 with a diagnosis when each of its samples was rejected for one reason.
+constexpr double kNearShare = 0.75;
+constexpr double kNearSpread = 0.1;  // rad
+
+std::vector<GraspResult> SampleInRounds(const Planner& planner, const PlanRequest& request,
+                                        const PlanProgress& progress,
+                                        const std::function<double()>& elapsed,
+                                        std::string* diagnosis) {
+  const PlanSettings& s = request.settings;
+  const int total = s.grasps ? *s.grasps : s.max_samples;
+  const int round = s.diagnose_after > 0 ? s.diagnose_after : 500;
+  const double share = s.sample_near_good_rolls ? kNearShare : 0.0;
+  std::vector<GraspResult> all;
+  std::vector<double> good_rolls;
+  const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
+  while (static_cast<int>(all.size()) < total) {
+    const int offset = static_cast<int>(all.size());
+    MapSettings map;
+    map.max_count = std::min(round, total - offset);
+    if (s.time_s) {
+      map.time_budget_s = *s.time_s - elapsed();
+      if (*map.time_budget_s <= 0) break;
+    }
+    map.threads = s.threads;
+    if (progress) map.progress = [&](int done, double) { progress(offset + done, elapsed()); };
+    const std::function<GraspResult(Planner::Worker&, int)> run = [&](Planner::Worker& w, int i) {
+      const int index = offset + i;
+      return planner.RunSampleWithRoll(
+          w, index, DrawSampleNear(s.seed, index, good_rolls, share, kNearSpread).roll);
+    };
+    std::vector<GraspResult> batch = DeterministicMap(map, make, run);
+    const bool full = static_cast<int>(batch.size()) == map.max_count;
+    for (GraspResult& g : batch) {
+      if (g.usable()) good_rolls.push_back(g.roll);
+      all.push_back(std::move(g));
+    }
+    if (offset == 0 && s.diagnose_after > 0 && static_cast<int>(all.size()) == s.diagnose_after) {
+      if (std::optional<std::string> d = DiagnoseRejections(all, request.grip)) {
+        *diagnosis = *d;
+        break;
+      }
+    }
+    if (!full) break;  // out of time
+  }
+  return all;
+}
+
+// the task quality of the leaders of the first task_quality_groups groups, on the plan's threads
+void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ranked) {
+  const PlanSettings& s = request.settings;
+  const std::vector<int> leaders = GroupLeaders(ranked, s.task_quality_groups);
+  if (leaders.empty()) return;
+  TaskLoads loads;
+  loads.gravity_W = GravityAlongPath(request.X_WP, request.assembly_path, request.gravity_W);
+  loads.wrenches = request.task_wrenches;
+  const Vector3d p_WCm = request.X_WP * request.p_PCm;
+  MapSettings map;
+  map.max_count = static_cast<int>(leaders.size());
+  map.threads = s.threads;
+  const std::function<int()> make = [] { return 0; };
+  const std::function<TaskQuality(int&, int)> run = [&](int&, int i) {
+    return EvaluateTaskQuality(ranked[leaders[i]].contacts, request.quality, p_WCm, loads);
+  };
+  const std::vector<TaskQuality> task = DeterministicMap(map, make, run);
+  for (std::size_t i = 0; i < leaders.size(); ++i) ranked[leaders[i]].task = task[i];
+}
+
+}  // namespace
 
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
                 const PlanProgress& progress) {
@@ -219,23 +304,25 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
   if (s.threads < 1)
     throw InputError("plan: threads must be >= 1 (was " + std::to_string(s.threads) + ")");
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const Planner planner(request, hand);
-
-  MapSettings map;
-  map.max_count = s.grasps ? *s.grasps : s.max_samples;
-  map.time_budget_s = s.time_s;
-  map.threads = s.threads;
-  map.progress = progress;
-  const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
-  const std::function<GraspResult(Planner::Worker&, int)> run =
-      [&](Planner::Worker& w, int i) { return planner.RunSample(w, i); };
   PlanResult result;
-  result.grasps = DeterministicMap(map, make, run);
   result.approach = planner.approach();
+  if (std::optional<std::string> d = DiagnoseRequest(request, hand, planner.approach())) {
+    result.summary.diagnosis = *d;
+    result.summary.seconds = elapsed();
+    return result;
+  }
+  std::string diagnosis;
+  result.grasps = SampleInRounds(planner, request, progress, elapsed, &diagnosis);
   RankGrasps(result.grasps, s.rank_by);
+  GroupGrasps(result.grasps, hand.size().length_m, s.group_distance);
+  if (s.rank_by != RankBy::kTask) ScoreTaskOfLeaders(request, result.grasps);
   result.summary = Summarize(result.grasps);
-  result.summary.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.summary.diagnosis = diagnosis;
+  result.summary.seconds = elapsed();
   return result;
 }
 

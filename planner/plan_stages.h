@@ -6,11 +6,14 @@
 //
 //   X_WH  = StartPalmPose(...)                     the open hand clear of the part
 //   t     = ApproachHand(...)                      advance along d_W until a link touches
+//   t, q  = SeatPalm(...)                          power grips: on until the palm touches
 //   q     = CloseFingers(...)                      one finger at a time, GraspIt!'s autoGrasp
 //   c     = PartContacts(...)                      one contact per touching link
 //   why   = ObstacleRejection(...)                 obstacles at the grasp and along the path
+//           ScoreUsableGrasp(...)                  palm gap, human-likeness (task quality)
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,7 +21,10 @@
 
 #include "hand/hand_model.h"
 #include "planner/approach.h"
+#include "planner/natural.h"
 #include "planner/plan_request.h"
+#include "planner/quality/task_quality.h"
+#include "planner/results.h"
 #include "planner/quality/contact.h"
 #include "sim/collision_world.h"
 
@@ -29,6 +35,18 @@ struct HandShape {
   int link;
   const sim::ConvexShape* shape;
   Eigen::Isometry3d X_LS;
+};
+
+/// What palm seating needs (PrepareSeat): the shapes no closing DOF moves (the rigid palm),
+/// each grip finger's moving shapes, the palm links' shapes (natural.h's IsPalmLink) and the
+/// flat hand the fingers yield towards.
+struct SeatModel {
+  bool enabled = false;            ///< kSeatPalm, a power grip and a rigid palm
+  std::vector<int> rigid_shapes;
+  std::vector<int> palm_shapes;
+  std::vector<std::vector<int>> finger_shapes;  ///< per grip finger, in closing order
+  Eigen::VectorXd q_flat;          ///< q = 0 within the limits: fingers straight, thumb flat
+  std::vector<double> yield_speed; ///< per finger: bound on point motion (m) per unit of yield
 };
 
 /// Everything the samples share, prepared once (read-only across threads): the request, the
@@ -55,6 +73,10 @@ struct PlanModel {
   std::vector<std::vector<int>> descendants;  ///< per link: itself and every link below it
   std::vector<std::vector<int>> finger_dofs;  ///< per grip finger, in closing order
   Eigen::Isometry3d X_HG;                     ///< the grip's GCP in the palm frame
+  SeatModel seat;
+  PartSurface surface;                        ///< the part's normals, for the local axis
+  TaskLoads task_loads;                       ///< gravity along the path, task wrenches
+  Eigen::Vector3d p_WCm = Eigen::Vector3d::Zero();  ///< centre of mass at the grasp (m)
 };
 
 /// Collision queries of a set of hand shapes at link poses X_WL against one thread's world
@@ -90,8 +112,40 @@ Eigen::Isometry3d StartPalmPose(const PlanModel& m, double roll);
 double ApproachHand(const PlanModel& m, const HandQuery& query,
                     const std::vector<Eigen::Isometry3d>& X_WL0, double step);
 
-/// Closes the fingers one by one in the grip's order from q (the open configuration) with the
-/// palm at X_WH: a finger's DOFs share one interpolation parameter open -> closed; a link that
+/// Whether hand shapes at link poses X_WL are blocked, with a margin (m).
+using Blocked = std::function<bool(const std::vector<Eigen::Isometry3d>& X_WL, double margin)>;
+
+/// Where AdvanceUntil stopped: the approach distance (m) and whether a block stopped it.
+struct Advance {
+  double t = 0;
+  bool blocked = false;
+};
+
+/// Moves the hand at link poses X_WL0 along d_W from approach distance t towards t_end until
+/// `blocked`: big steps while nothing is blocked within m.near, then steps of `step`, the block
+/// bisected to m.tol; ends on the free side.
+Advance AdvanceUntil(const PlanModel& m, const std::vector<Eigen::Isometry3d>& X_WL0,
+                     const Blocked& blocked, double t, double t_end, double step);
+
+/// The palm-seating shapes and flat hand of the plan's grip.
+SeatModel PrepareSeat(const PlanModel& m);
+
+/// Palm seating (power grips, m.seat.enabled): from approach distance t (nothing overlapping,
+/// the hand open at X_WH0 + t d_W), on along the approach until the rigid palm touches the part
+/// or the hand an obstacle (at most 0.6 hand lengths); fingers then overlapping the part yield
+/// towards the flat hand, each as little as frees it; if one cannot, the hand stops short where
+/// all can. Returns the approach distance and sets q to the fingers' start configuration.
+double SeatPalm(const PlanModel& m, const HandQuery& query, const Eigen::Isometry3d& X_WH0,
+                double t, double step, Eigen::VectorXd& q);
+
+/// For a usable grasp with final link poses X_WL: the palm gap (palm shapes to the part, capped
+/// at 5 cm), the human-likeness, and with rank_by task the task quality.
+void ScoreUsableGrasp(const PlanModel& m, const sim::CollisionWorld& world,
+                      const std::vector<Eigen::Isometry3d>& X_WL, GraspResult& g);
+
+/// Closes the fingers one by one in the grip's order from q (the open configuration, or where
+/// palm seating left the fingers) with the palm at X_WH: a finger's DOFs share one
+/// interpolation parameter from q to closed; a link that
 /// touches stops itself and the DOFs proximal to it on its finger, distal DOFs go on until they
 /// touch or reach the closed configuration (GraspIt!'s autoGrasp). Returns the final q.
 Eigen::VectorXd CloseFingers(const PlanModel& m, const HandQuery& query,

@@ -211,6 +211,8 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
   p_WV.reserve(r.part_mesh_P.vertices.size());
   for (const Vector3d& v : r.part_mesh_P.vertices) p_WV.push_back(r.X_WP * v);
   r.quality.torque_scale = planner::TorqueScale(p_WV, r.quality.torque_origin, q.torque_scale);
+  for (const planner::TaskWrench& w : q.task_wrenches_P)
+    r.task_wrenches.push_back({r.X_WP.linear() * w.f_W, r.X_WP.linear() * w.tau_W});
   return r;
 }
 

@@ -82,8 +82,7 @@ void Override(const PlanOptions& o, planner::SceneSpec& scene) {
   if (o.seed) s.seed = *o.seed;
   if (o.reference) s.query_mode = sim::QueryMode::kReference;
   if (o.volume) s.compute_volume = true;
-  if (o.rank_by == "volume") s.rank_by = planner::RankBy::kVolume;
-  if (o.rank_by == "epsilon") s.rank_by = planner::RankBy::kEpsilon;
+  if (!o.rank_by.empty()) s.rank_by = planner::ParseRankBy(o.rank_by);
   if (o.top) scene.output.top = *o.top;
   if (o.no_png) scene.output.png = false;
   if (o.shake) {
@@ -111,6 +110,7 @@ void RunPlan(const PlanOptions& o) {
             << s.threads << (s.threads == 1 ? " thread" : " threads") << ", seed " << s.seed
             << ")\n";
   std::cout << planner::FormatSummary(plan.result.summary);
+  std::cout << planner::FormatBestOfGroups(plan.result.grasps, scene.output.top);
   if (scene.shake.enabled) {
     int shaken = 0, passed = 0;
     for (const planner::GraspResult& g : plan.result.grasps) {
@@ -151,8 +151,9 @@ void AddPlanCommand(CLI::App& app) {
                   "approach point x,y,z on the part (part frame, scene units); replaces the scene's");
   cmd->add_flag("--reference", options->reference,
                 "straightforward reference path (Bullet contactPairTest, full Qhull hull)");
-  cmd->add_option("--rank-by", options->rank_by, "epsilon or volume (default: the scene's)")
-      ->check(CLI::IsMember({"epsilon", "volume"}));
+  cmd->add_option("--rank-by", options->rank_by,
+                  "epsilon, volume, natural (human-like) or task (default: the scene's)")
+      ->check(CLI::IsMember({"epsilon", "volume", "natural", "task"}));
   cmd->add_flag("-q,--quiet", options->quiet, "no progress bar");
   cmd->add_flag("--no-png", options->no_png, "write no pictures");
   cmd->add_flag("--volume", options->volume,

@@ -106,8 +106,9 @@ TEST(Plan, GivesTheSameGroupsAndScoresWhateverTheThreadCount) {
     EXPECT_EQ(one.grasps[i].roll, three.grasps[i].roll);
     EXPECT_EQ(one.grasps[i].group, three.grasps[i].group);
     EXPECT_EQ(one.grasps[i].natural.has_value(), three.grasps[i].natural.has_value());
-    if (one.grasps[i].natural)
+    if (one.grasps[i].natural) {
       EXPECT_EQ(one.grasps[i].natural->score, three.grasps[i].natural->score);
+    }
   }
 }
 
