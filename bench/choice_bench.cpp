@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <string>
 
@@ -55,9 +56,12 @@ std::string Label(bool seat, bool near) {
 void BM_BottleYield(benchmark::State& state) {
   const bool seat = state.range(0) != 0, near = state.range(1) != 0;
   const PlanRequest request = BottleRequest(seat, near, 1500);
-  double samples = 0, closure = 0, groups = 0;
+  double samples = 0, closure = 0, groups = 0, cpu_s = 0;
   for (auto _ : state) {
+    // process CPU time: the work itself, whatever else runs on the machine
+    const std::clock_t c0 = std::clock();
     const PlanResult result = graspsim::planner::Plan(request, Hand());
+    cpu_s += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     samples += result.summary.samples;
     closure += result.summary.force_closure;
     groups += result.summary.groups;
@@ -71,6 +75,7 @@ void BM_BottleYield(benchmark::State& state) {
   row.samples = samples;
   row.force_closure = closure;
   row.groups = groups;
+  row.cpu_s = cpu_s;
 }
 
 BENCHMARK(BM_BottleYield)
@@ -79,27 +84,12 @@ BENCHMARK(BM_BottleYield)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
-// the CPU time of each run, for the table printed at the end (one thread: per core)
-class TableReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      const std::string name = run.benchmark_name();
-      const bool seat = name.find("seat:1") != std::string::npos;
-      const bool near = name.find("near:1") != std::string::npos;
-      Table()[Label(seat, near)].cpu_s = run.cpu_accumulated_time;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  TableReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf("\nbottle (r = 35 mm), Cylindrical Power Grip from the side, one thread (CPU time):\n");
   std::printf("%-34s %10s %9s %8s %11s\n", "", "samples/s", "FC share", "FC/s", "groups/s");
