@@ -199,11 +199,21 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["rejection"] = g.usable() ? json() : json(g.rejection);
     j["approach_distance"] = g.approach_distance;
     if (g.shake) {
-      j["shake"] = {{"passed", g.shake->passed},
-                    {"slip_m", g.shake->slip_m},
-                    {"slip_angle_rad", g.shake->slip_angle_rad},
-                    {"time_to_fall_s",
-                     g.shake->time_to_fall_s ? json(*g.shake->time_to_fall_s) : json()}};
+      const ShakeOutcome& k = *g.shake;
+      j["shake"] = {{"passed", k.passed},
+                    {"verdict", k.verdict},
+                    {"failed_phase", k.failed_phase.empty() ? json() : json(k.failed_phase)},
+                    {"while_squeezing", k.while_squeezing},
+                    {"slip_m", k.slip_m},
+                    {"slip_angle_rad", k.slip_angle_rad},
+                    {"slip_direction_palm", Vec3(k.slip_direction_H)},
+                    {"time_to_fall_s", k.time_to_fall_s ? json(*k.time_to_fall_s) : json()},
+                    {"worst_time_s", k.worst_time_s},
+                    {"contacts_planned", k.contacts_planned},
+                    {"contacts_touching_at_end", k.contacts_touching_at_end},
+                    {"max_contact_offset_m", k.max_contact_offset_m},
+                    {"collision_shape", k.collision_shape},
+                    {"squeeze_n", k.squeeze_n}};
     } else {
       j["shake"] = json();
     }
@@ -310,6 +320,32 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
           r.Number(r.Field(sh, at + ".shake", "slip_angle_rad"), at + ".shake.slip_angle_rad");
       if (sh.contains("time_to_fall_s") && !sh["time_to_fall_s"].is_null())
         s.time_to_fall_s = r.Number(sh["time_to_fall_s"], at + ".shake.time_to_fall_s");
+      // the reason fields (absent in files written before they existed)
+      const std::string w = at + ".shake.";
+      if (sh.contains("verdict")) s.verdict = r.String(sh["verdict"], w + "verdict");
+      if (sh.contains("failed_phase") && !sh["failed_phase"].is_null())
+        s.failed_phase = r.String(sh["failed_phase"], w + "failed_phase");
+      if (sh.contains("while_squeezing")) {
+        if (!sh["while_squeezing"].is_boolean())
+          r.Fail(w + "while_squeezing", "true or false", sh["while_squeezing"]);
+        s.while_squeezing = sh["while_squeezing"].get<bool>();
+      }
+      if (sh.contains("slip_direction_palm"))
+        s.slip_direction_H = r.Vector(sh["slip_direction_palm"], w + "slip_direction_palm");
+      if (sh.contains("worst_time_s")) s.worst_time_s = r.Number(sh["worst_time_s"], w + "worst_time_s");
+      const auto count = [&](const char* key) {
+        const double v = r.Number(sh[key], w + key);
+        if (v < 0 || v != std::floor(v) || v > 1e6) r.Fail(w + key, "a count >= 0", sh[key]);
+        return static_cast<int>(v);
+      };
+      if (sh.contains("contacts_planned")) s.contacts_planned = count("contacts_planned");
+      if (sh.contains("contacts_touching_at_end"))
+        s.contacts_touching_at_end = count("contacts_touching_at_end");
+      if (sh.contains("max_contact_offset_m"))
+        s.max_contact_offset_m = r.Number(sh["max_contact_offset_m"], w + "max_contact_offset_m");
+      if (sh.contains("collision_shape"))
+        s.collision_shape = r.String(sh["collision_shape"], w + "collision_shape");
+      if (sh.contains("squeeze_n")) s.squeeze_n = r.Number(sh["squeeze_n"], w + "squeeze_n");
       g.shake = s;
     }
     out.push_back(std::move(g));

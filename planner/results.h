@@ -16,12 +16,31 @@
 
 namespace graspsim::planner {
 
-/// Outcome of the dynamic shake test of one grasp (filled by `graspsim shake`).
+/// Outcome of the dynamic shake test of one grasp (planner/shake), with the reason.
 struct ShakeOutcome {
   bool passed = false;
   double slip_m = 0;               ///< largest displacement of the part relative to the palm
   double slip_angle_rad = 0;       ///< largest rotation of the part relative to the palm
   std::optional<double> time_to_fall_s;  ///< when it fell; unset = held throughout
+  /// One line: "held (largest slip 1.2 mm, 0.8 deg)", "ejected while squeezing before gravity
+  /// along palm +x (slip along palm -y) at 0.004 s", "slipped under gravity along palm -y at
+  /// 1.31 s", "rotated 12 deg during the oscillation at 6.2 s".
+  std::string verdict;
+  /// Phase of the failure ("+x", "-x", "+y", "-y", "+z", "-z", "oscillate"; "" when it held)
+  /// and whether it failed while squeezing (before gravity acted).
+  std::string failed_phase;
+  bool while_squeezing = false;
+  /// Unit direction of the part's slip relative to the palm at the failure (palm frame H);
+  /// zero when it held.
+  Eigen::Vector3d slip_direction_H = Eigen::Vector3d::Zero();
+  int contacts_planned = 0;        ///< contact links of the grasp
+  int contacts_touching_at_end = 0;  ///< of those, still touching the part at the end
+  /// Largest distance (m) of a planned contact from the surface the shake collides with (the
+  /// exact mesh: ~0; the convex hull: how far inside it the contact lies).
+  double max_contact_offset_m = 0;
+  std::string collision_shape;     ///< "exact mesh" or "convex hull"
+  double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N)
+  double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
 };
 
 /// One sample of the planner: the hand's final pose and joints, its contacts and quality.

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/bullet_convert.h"
+#include "sim/collision_mesh_impl.h"
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
 #include "sim/primitive_distance.h"
@@ -36,16 +38,6 @@ constexpr double kBvhUnitsPerMetre = 1000.0;
 
 static_assert(sizeof(Vector3d) == 3 * sizeof(double), "Bullet reads the vertices in place");
 static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "Bullet reads the indices in place");
-
-btVector3 ToBt(const Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Vector3d ToEigen(const btVector3& v) { return Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform ToBt(const Isometry3d& X) {
-  const Matrix3d& R = X.linear();
-  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                    R(2, 2));
-  return btTransform(basis, ToBt(X.translation()));
-}
 
 // throws unless X is a finite rigid transform (checked where poses enter, not per query)
 void CheckPose(const Isometry3d& X, const char* what) {
@@ -200,18 +192,6 @@ double CoreSphereLowerBound(const Core& core, const Vector3d& c_M, double radius
 // ---------------------------------------------------------------------------------------------
 // CollisionMesh
 
-struct CollisionMesh::Impl {
-  TriangleMesh mesh;              // owned copy; Bullet indexes into it in place
-  std::vector<Vector3d> normals;  // unit winding normal per triangle (zero if degenerate)
-  // a bounding sphere per triangle (centroid, radius): Bullet's leaf boxes are padded to at least
-  // 2 mm per axis and quantized, too loose to cull millimetre triangles one by one
-  std::vector<Eigen::Vector4d> spheres;
-  std::unique_ptr<btTriangleIndexVertexArray> arrays;
-  std::unique_ptr<btBvhTriangleMeshShape> bvh_shape;    // quantized BVH in millimetres, read-only
-  std::unique_ptr<btScaledBvhTriangleMeshShape> shape;  // the same in metres, for Bullet queries
-  const btQuantizedBvhNode* nodes = nullptr;            // the BVH's nodes in stackless order
-  Vector3d bvh_origin, bvh_cell;                        // dequantization of node bounds
-};
 
 std::shared_ptr<const CollisionMesh> CollisionMesh::Build(const TriangleMesh& mesh) {
   if (mesh.empty()) {
@@ -395,25 +375,7 @@ struct ReferenceResult : btCollisionWorld::ContactResultCallback {
 // the Bullet shape that is exactly the primitive (its core plus a margin equal to the radius)
 struct BulletShape {
   std::unique_ptr<btConvexShape> shape;
-  explicit BulletShape(const ConvexShape& s) {
-    if (const auto* capsule = std::get_if<Capsule>(&s)) {
-      // btCapsuleShapeZ's margin is its radius: its core is exactly the segment
-      shape = std::make_unique<btCapsuleShapeZ>(capsule->radius(), 2 * capsule->half_length());
-    } else {
-      const auto& rss = std::get<Rss>(s);
-      const double hx = rss.half_x(), hy = rss.half_y(), r = rss.radius();
-      const btVector3 centres[4] = {btVector3(-hx, -hy, 0), btVector3(hx, -hy, 0),
-                                    btVector3(hx, hy, 0), btVector3(-hx, hy, 0)};
-      const btScalar radii[4] = {r, r, r, r};
-      auto multi = std::make_unique<btMultiSphereShape>(centres, radii, 4);
-      // btMultiSphereShape shrinks each sphere by the margin and GJK adds it back: with the
-      // default 4 cm margin a finger-sized RSS would be wrong; margin = radius makes the core
-      // exactly the rectangle
-      multi->setMargin(r);
-      multi->recalcLocalAabb();
-      shape = std::move(multi);
-    }
-  }
+  explicit BulletShape(const ConvexShape& s) : shape(MakeBulletShape(s)) {}
 };
 
 }  // namespace

@@ -3,5 +3,3 @@ file(GLOB GRASPSIM_SHAKE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(graspsim_shake STATIC ${GRASPSIM_SHAKE_SOURCES})
 add_library(graspsim::shake ALIAS graspsim_shake)
 target_link_libraries(graspsim_shake PUBLIC graspsim::planner PRIVATE TBB::tbb)
-target_link_libraries(graspsim_shake PRIVATE PkgConfig::BULLET)
-target_compile_definitions(graspsim_shake PRIVATE BT_USE_DOUBLE_PRECISION)

@@ -1,23 +1,24 @@
 #include "planner/shake/shake.h"
 
-#include <btBulletDynamicsCommon.h>
-#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
-#include <LinearMath/btConvexHullComputer.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <map>
-#include <memory>
 #include <numbers>
 #include <sstream>
-#include <variant>
+#include <cstdio>
+#include <cstdlib>
 
 #include "hand/kinematics.h"
+#include "planner/shake/shake_rig.h"
+#include "sim/dynamics_world.h"
 #include "sim/error.h"
 #include "sim/mass_properties.h"
-#include "sim/mesh_geometry.h"
 
 namespace graspsim::planner {
 namespace {
@@ -25,32 +26,13 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+using shake_internal::ContactLink;
+using shake_internal::PreparedGrasp;
+using shake_internal::PreparedPart;
+using shake_internal::Rig;
 
-// Collision groups: hand bodies touch only the part.
-constexpr int kPartGroup = 1;
-constexpr int kHandGroup = 2;
-// Collision margin of the part's hull (m); the hull is shrunk by it first.
-constexpr double kPartMargin = 0.0005;
-
-btVector3 Bt(const Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Vector3d Eig(const btVector3& v) { return Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform Bt(const Isometry3d& X) {
-  const Matrix3d& R = X.linear();
-  btMatrix3x3 m(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
-  return btTransform(m, Bt(Vector3d(X.translation())));
-}
-
-Isometry3d Eig(const btTransform& t) {
-  Isometry3d X = Isometry3d::Identity();
-  const btMatrix3x3& m = t.getBasis();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = m[r][c];
-  X.translation() = Eig(t.getOrigin());
-  return X;
-}
-
-bool Finite(const Vector3d& v) { return v.allFinite(); }
+// A contact link touches the part when a manifold point of theirs is closer than this (m).
+constexpr double kTouching = 0.5e-3;
 
 void CheckPositive(double v, const char* name) {
   if (!(std::isfinite(v) && v > 0)) {
@@ -83,107 +65,38 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.ramp_s, "ramp_s");
   CheckPositive(p.squeeze_depth_m, "squeeze_depth_m");
   CheckPositive(p.link_density, "link_density");
+  CheckPositive(p.grip_safety, "grip_safety");
+  CheckNonNegative(p.min_grip_force_n, "min_grip_force_n");
+  CheckNonNegative(p.mcp_torque_nm, "mcp_torque_nm");
+  CheckNonNegative(p.pip_torque_nm, "pip_torque_nm");
+  CheckNonNegative(p.dip_torque_nm, "dip_torque_nm");
+  CheckNonNegative(p.other_torque_nm, "other_torque_nm");
+  if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.05)) {
+    std::ostringstream s;
+    s << "shake parameter bone_mass_fraction should be in (0, 0.05] (was "
+      << p.bone_mass_fraction << ")";
+    throw InputError(s.str());
+  }
+  if (p.solver_iterations < 1 || p.solver_iterations > 1000) {
+    std::ostringstream s;
+    s << "shake parameter solver_iterations should be in 1..1000 (was " << p.solver_iterations
+      << ")";
+    throw InputError(s.str());
+  }
   if (p.duration_s / p.timestep_s > 1e7 || p.oscillation_s / p.timestep_s > 1e7)
     throw InputError("shake: more than 10^7 time steps per phase (timestep_s too small)");
 }
 
-double ShapeVolume(const sim::ConvexShape& shape) {
-  constexpr double pi = std::numbers::pi;
-  if (const auto* c = std::get_if<sim::Capsule>(&shape)) {
-    const double r = c->radius();
-    return pi * r * r * 2 * c->half_length() + 4.0 / 3.0 * pi * r * r * r;
-  }
-  const auto& s = std::get<sim::Rss>(shape);
-  const double r = s.radius(), hx = s.half_x(), hy = s.half_y();
-  return 4 * hx * hy * 2 * r + (4 * hx + 4 * hy) * pi * r * r / 2 + 4.0 / 3.0 * pi * r * r * r;
-}
-
-// One Bullet world with its bodies; everything freed in reverse order of creation.
-struct World {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btTypedConstraint>> constraints;
-
-  World() {
-    btContactSolverInfo& info = world.getSolverInfo();
-    info.m_numIterations = 60;
-    info.m_splitImpulse = 1;
-    // two friction directions per contact, cached between steps: with one, a squeezed part
-    // creeps tangentially at centimetres per second although the friction cone holds it
-    info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
-  }
-  ~World() {
-    for (auto& c : constraints) world.removeConstraint(c.get());
-    for (auto& b : bodies) world.removeRigidBody(b.get());
-  }
-
-  btRigidBody* AddBody(btCollisionShape* shape, double mass, const Vector3d& inertia,
-                       const btTransform& X, int group, int mask) {
-    btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, shape, Bt(inertia));
-    ci.m_startWorldTransform = X;
-    ci.m_restitution = 0;
-    ci.m_friction = 1;
-    ci.m_rollingFriction = 0;
-    ci.m_linearDamping = 0;
-    ci.m_angularDamping = 0;
-    bodies.push_back(std::make_unique<btRigidBody>(ci));
-    btRigidBody* body = bodies.back().get();
-    body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body, group, mask);
-    return body;
-  }
-};
-
-// The link's shapes as one compound in the link frame; null for a link without shapes.
-btCompoundShape* LinkShape(World& w, const hand::Link& link) {
-  if (link.shapes.empty()) return nullptr;
-  auto compound = std::make_unique<btCompoundShape>();
-  for (const hand::LinkShape& ls : link.shapes) {
-    std::unique_ptr<btConvexShape> child;
-    if (const auto* c = std::get_if<sim::Capsule>(&ls.shape)) {
-      // btCapsuleShapeZ's margin is its radius: its core is exactly the segment
-      child = std::make_unique<btCapsuleShapeZ>(c->radius(), 2 * c->half_length());
-    } else {
-      const auto& s = std::get<sim::Rss>(ls.shape);
-      const double r = s.radius();
-      btVector3 centres[4] = {{s.half_x(), s.half_y(), 0}, {-s.half_x(), s.half_y(), 0},
-                              {-s.half_x(), -s.half_y(), 0}, {s.half_x(), -s.half_y(), 0}};
-      btScalar radii[4] = {r, r, r, r};
-      auto multi = std::make_unique<btMultiSphereShape>(centres, radii, 4);
-      multi->setMargin(r);  // margin = radius: the core is the rectangle itself
-      child = std::move(multi);
-    }
-    compound->addChildShape(Bt(ls.X_LS), child.get());
-    w.shapes.push_back(std::move(child));
-  }
-  btCompoundShape* out = compound.get();
-  w.shapes.push_back(std::move(compound));
-  return out;
-}
-
-// The part as prepared once per test: hull points in the principal body frame B.
-struct PreparedPart {
-  std::vector<double> hull_B;  // x, y, z per point
-  Isometry3d X_WB = Isometry3d::Identity();
-  Vector3d principal_inertia = Vector3d::Zero();
-  double mass = 0;
-};
-
-PreparedPart PreparePart(const ShakePart& part) {
+PreparedPart PreparePart(const ShakePart& part, ShakeMode mode) {
   if (part.mesh.empty()) throw InputError("shake: the part mesh has no triangles");
   if (!(std::isfinite(part.mass) && part.mass > 0)) {
     std::ostringstream s;
     s << "shake: part mass should be a positive number of kg (was " << part.mass << ")";
     throw InputError(s.str());
   }
-  if (!Finite(part.p_WCm)) throw InputError("shake: part centre of mass is not finite");
+  if (!part.p_WCm.allFinite()) throw InputError("shake: part centre of mass is not finite");
   for (const Vector3d& v : part.mesh.vertices)
-    if (!Finite(v)) throw InputError("shake: part mesh has a non-finite vertex");
+    if (!v.allFinite()) throw InputError("shake: part mesh has a non-finite vertex");
 
   Matrix3d I_W;
   if (part.I_Cm_W) {
@@ -215,26 +128,13 @@ PreparedPart PreparePart(const ShakePart& part) {
   out.principal_inertia = eig.eigenvalues().cwiseMax(floor);
   out.X_WB.linear() = R;
   out.X_WB.translation() = part.p_WCm;
-
-  std::vector<double> coords;
-  coords.reserve(3 * part.mesh.vertices.size());
-  for (const Vector3d& v : part.mesh.vertices) {
-    const Vector3d b = R.transpose() * (v - part.p_WCm);
-    coords.insert(coords.end(), {b.x(), b.y(), b.z()});
+  if (mode == ShakeMode::kExactMesh) {
+    out.mesh_W = sim::CollisionMesh::Build(part.mesh);
+  } else {
+    for (const Vector3d& v : part.mesh.vertices)
+      out.hull_B.push_back(R.transpose() * (v - part.p_WCm));
   }
-  // the hull shrunk by the collision margin, so that hull + margin is the mesh's own hull
-  btConvexHullComputer hull;
-  hull.compute(coords.data(), 3 * sizeof(double), static_cast<int>(part.mesh.vertices.size()),
-               kPartMargin, 0.25);
-  if (hull.vertices.size() < 4) throw InputError("shake: the part mesh is flat (its convex hull has no volume)");
-  for (int i = 0; i < hull.vertices.size(); ++i)
-    out.hull_B.insert(out.hull_B.end(),
-                      {hull.vertices[i].x(), hull.vertices[i].y(), hull.vertices[i].z()});
   return out;
-}
-
-double RotationAngle(const Matrix3d& R) {
-  return Eigen::AngleAxisd(R).angle();
 }
 
 // Squeeze share of each contact link, in [0, 1] with the largest 1: the non-negative weights
@@ -274,6 +174,260 @@ std::vector<double> BalancedSqueeze(const std::vector<Vector3d>& u, const std::v
   return out;
 }
 
+PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp,
+                           const Vector3d& p_WCm) {
+  if (grasp.joints.size() != hand.num_dofs()) {
+    std::ostringstream s;
+    s << "shake: grasp " << grasp.id << " has " << grasp.joints.size() << " joint values, but hand '"
+      << hand.name() << "' has " << hand.num_dofs() << " DOFs";
+    throw InputError(s.str());
+  }
+  if (!grasp.joints.allFinite() || !grasp.p_WH.allFinite() || !grasp.q_WH.coeffs().allFinite() ||
+      grasp.q_WH.norm() < 1e-9) {
+    std::ostringstream s;
+    s << "shake: grasp " << grasp.id << " has a non-finite palm pose or joint value";
+    throw InputError(s.str());
+  }
+  // push direction of each contact link: the mean inward normal of its contacts
+  std::map<int, Vector3d> push, point;
+  std::map<int, int> count;
+  PreparedGrasp out;
+  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
+    const Contact& c = grasp.contacts[i];
+    const int link = hand.FindLink(c.link);
+    if (link < 0) {
+      std::ostringstream s;
+      s << "shake: grasp " << grasp.id << " contacts[" << i << "].link: expected a link of hand '"
+        << hand.name() << "' (was '" << c.link << "')";
+      throw InputError(s.str());
+    }
+    if (!c.n_W.allFinite() || !c.p_W.allFinite() || c.n_W.norm() < 1e-9) {
+      std::ostringstream s;
+      s << "shake: grasp " << grasp.id << " contacts[" << i << "]: non-finite point or zero normal";
+      throw InputError(s.str());
+    }
+    push.try_emplace(link, Vector3d::Zero()).first->second += c.n_W.normalized();
+    point.try_emplace(link, Vector3d::Zero()).first->second += c.p_W;
+    ++count[link];
+    out.contact_points_W.push_back(c.p_W);
+  }
+  out.contact_link_count = static_cast<int>(count.size());
+  std::vector<Vector3d> dirs, points;
+  for (const auto& [link, n] : push) {
+    if (n.norm() < 1e-9) continue;  // normals that cancel: the link only holds
+    ContactLink c;
+    c.link = link;
+    c.u_W = n.normalized();
+    c.p_W = point[link] / count[link];
+    out.links.push_back(c);
+    dirs.push_back(c.u_W);
+    points.push_back(c.p_W);
+  }
+  const std::vector<double> shares = BalancedSqueeze(dirs, points, p_WCm);
+  for (std::size_t i = 0; i < out.links.size(); ++i) out.links[i].share = shares[i];
+  out.X_WH = grasp.X_WH();
+  out.X_WL = hand::LinkPoses(hand, out.X_WH, grasp.joints);
+  return out;
+}
+
+// The phases: six palm axes, then the oscillation.
+std::vector<ShakePhase> MakePhases(const Isometry3d& X_WH, const ShakeParams& p) {
+  std::vector<ShakePhase> phases;
+  const char* names[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  for (int i = 0; i < 6; ++i) {
+    ShakePhase ph;
+    ph.name = names[i];
+    ph.gravity_dir_W = X_WH.linear().col(i / 2) * (i % 2 == 0 ? 1.0 : -1.0);
+    phases.push_back(ph);
+  }
+  if (p.oscillation_s > 0) {
+    ShakePhase ph;
+    ph.name = "oscillate";
+    ph.gravity_dir_W = -Vector3d::UnitZ();
+    phases.push_back(ph);
+  }
+  return phases;
+}
+
+// Gravity plus shake at time t_hold since gravity began (world frame of the grasp).
+Vector3d PhaseGravity(const ShakePhase& ph, const Isometry3d& X_WH, const ShakeParams& p,
+                      double t_hold, double hold) {
+  const double ramp = p.ramp_s > 0 ? std::min(1.0, t_hold / p.ramp_s) : 1.0;
+  Vector3d g = p.gravity * ph.gravity_dir_W;
+  if (ph.name == "oscillate") {
+    // the shake: amplitude along palm x, y, z in turn, a third of the phase each
+    const int axis = std::min(2, static_cast<int>(3 * t_hold / hold));
+    g += p.amplitude * std::sin(2 * std::numbers::pi * p.frequency_hz * t_hold) *
+         Vector3d(X_WH.linear().col(axis));
+  }
+  return ramp * g;
+}
+
+// Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
+// `offset` is given, it receives the largest distance of a planned contact from the part's
+// collision surface, and `squeeze` the rig's squeeze.
+void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const PreparedPart& part,
+              const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
+              double* squeeze) {
+  const bool exact = p.mode == ShakeMode::kExactMesh;
+  const double dt = p.timestep_s;
+  const double hold = ph.name == "oscillate" ? p.oscillation_s : p.duration_s;
+  const long settle_steps = std::lround(p.settle_s / dt);
+  const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
+  sim::DynamicsWorld w({dt, p.solver_iterations});
+  const Rig rig = exact ? shake_internal::BuildExactRig(w, hand, grasp, part, p)
+                        : shake_internal::BuildHullRig(w, hand, grasp, part, p);
+  if (offset) {
+    *offset = 0;
+    for (const Vector3d& c : grasp.contact_points_W)
+      *offset = std::max(*offset, std::abs(w.SurfaceDistance(rig.part, c)));
+  }
+  if (squeeze) *squeeze = rig.squeeze_n;
+  // the moving body: the palm (exact mode; the part stays) or the part (hull mode)
+  const int mover = exact ? rig.palm : rig.part;
+  const Isometry3d X_WM0 = w.BodyPose(mover);
+  const Matrix3d R_HW = grasp.X_WH.linear().transpose();
+  double worst = -1;
+  for (long s = 1; s <= steps; ++s) {
+    const double t_hold = (s - settle_steps) * dt;  // time since gravity began
+    const Vector3d g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH, p, t_hold, hold)
+                                        : Vector3d::Zero();
+    const Isometry3d X_WM = w.BodyPose(mover);
+    if (exact) {
+      // the hand feels the reversed field, turned with the palm so that it stays fixed in it
+      const Vector3d a = -(X_WM.linear() * X_WM0.linear().transpose()) * g;
+      // and acts at the part's centre of mass: the bones' share of the field, which acts at
+      // their own centres, is balanced by a torque on the palm
+      Vector3d tau = Vector3d::Zero();
+      for (int b : rig.hand_bodies) {
+        w.SetBodyAcceleration(b, a);
+        if (b != rig.palm)
+          tau -= (w.BodyPose(b).translation() - X_WM.translation()).cross(w.BodyMass(b) * a);
+      }
+      w.SetBodyTorque(rig.palm, tau);
+    } else {
+      w.SetBodyAcceleration(rig.part, g);
+    }
+    w.Step();
+    // the part's pose relative to the palm, measured from the grasped one
+    const Isometry3d X = w.BodyPose(mover);
+    Vector3d d_H;
+    double angle;
+    if (exact) {
+      const Isometry3d T = X.inverse(Eigen::Isometry) * X_WM0;  // part frame in today's palm
+      d_H = R_HW * X_WM0.linear() * T.translation();
+      angle = Eigen::AngleAxisd(T.linear()).angle();
+    } else {
+      d_H = R_HW * (X.translation() - X_WM0.translation());
+      angle = Eigen::AngleAxisd(X_WM0.linear().transpose() * X.linear()).angle();
+    }
+    const double slip = d_H.norm();
+    const bool finite = std::isfinite(slip) && std::isfinite(angle);
+    ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
+    ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);
+    const double badness = finite ? std::max(slip / p.slip_m, angle / p.slip_angle_rad) : INFINITY;
+    if (badness > worst) {
+      worst = badness;
+      ph.worst_s = timeline + s * dt;
+      if (finite && slip > 0) ph.slip_direction_H = d_H / slip;
+    }
+    if (!finite || slip > p.slip_m || angle > p.slip_angle_rad) {
+      ph.fell_at_s = timeline + s * dt;
+      ph.fell_while_squeezing = s <= settle_steps;
+      ph.fell_by_rotation = finite && slip <= p.slip_m;
+      break;
+    }
+  }
+  // contact links still touching the part
+  const auto pairs = w.TouchingPairs(kTouching);
+  for (const ContactLink& c : grasp.links) {
+    const int body = rig.link_body[c.link];
+    if (body < 0) continue;
+    const std::pair<int, int> key(std::min(body, rig.part), std::max(body, rig.part));
+    if (std::binary_search(pairs.begin(), pairs.end(), key)) ++ph.contacts_touching_at_end;
+  }
+}
+
+// "palm -y": the palm axis nearest to a unit direction in the palm frame.
+std::string PalmAxis(const Vector3d& d_H) {
+  int axis = 0;
+  d_H.cwiseAbs().maxCoeff(&axis);
+  return std::string("palm ") + (d_H[axis] >= 0 ? "+" : "-") + "xyz"[axis];
+}
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// The outcome and its one-line verdict from the phases.
+ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams& p) {
+  ShakeOutcome o;
+  const ShakePhase* failed = nullptr;
+  const ShakePhase* worst = &phases.front();
+  for (const ShakePhase& ph : phases) {
+    o.slip_m = std::max(o.slip_m, ph.slip_m);
+    o.slip_angle_rad = std::max(o.slip_angle_rad, ph.slip_angle_rad);
+    if (ph.fell_at_s && !failed) failed = &ph;
+    const auto score = [&](const ShakePhase& q) {
+      return std::max(q.slip_m / p.slip_m, q.slip_angle_rad / p.slip_angle_rad);
+    };
+    if (score(ph) > score(*worst)) worst = &ph;
+  }
+  o.passed = failed == nullptr;
+  const ShakePhase& shown = failed ? *failed : *worst;
+  o.worst_time_s = shown.worst_s;
+  o.contacts_touching_at_end =
+      failed ? failed->contacts_touching_at_end : phases.back().contacts_touching_at_end;
+  if (!failed) {
+    o.verdict = "held (largest slip " + Fixed(o.slip_m * 1e3, 1) + " mm, " +
+                Fixed(o.slip_angle_rad * 180 / std::numbers::pi, 1) + " deg)";
+    return o;
+  }
+  o.time_to_fall_s = failed->fell_at_s;
+  o.failed_phase = failed->name;
+  o.while_squeezing = failed->fell_while_squeezing;
+  o.slip_direction_H = failed->slip_direction_H;
+  const std::string at = " at " + Fixed(*failed->fell_at_s, 3) + " s";
+  const bool oscillate = failed->name == "oscillate";
+  if (failed->fell_while_squeezing) {
+    o.verdict = "ejected while squeezing (slip along " + PalmAxis(o.slip_direction_H) + ")" + at;
+  } else if (failed->fell_by_rotation) {
+    o.verdict = "rotated " + Fixed(failed->slip_angle_rad * 180 / std::numbers::pi, 0) + " deg " +
+                (oscillate ? "during the oscillation" : "under gravity along palm " + failed->name) +
+                at;
+  } else {
+    o.verdict = "slipped " + std::string(oscillate ? "during the oscillation" : "under gravity") +
+                " along " + PalmAxis(o.slip_direction_H) + at;
+  }
+  return o;
+}
+
+ShakeReport ShakePrepared(const hand::HandModel& hand, const PreparedGrasp& grasp,
+                          const PreparedPart& part, const ShakeParams& params) {
+  ShakeReport report;
+  report.phases = MakePhases(grasp.X_WH, params);
+  double timeline = 0, offset = 0, squeeze = 0;
+  for (std::size_t i = 0; i < report.phases.size(); ++i) {
+    ShakePhase& ph = report.phases[i];
+    ph.start_s = timeline;
+    RunPhase(hand, grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
+             i == 0 ? &squeeze : nullptr);
+    const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
+    timeline += (std::lround(params.settle_s / params.timestep_s) +
+                 std::max(1L, std::lround(hold / params.timestep_s))) *
+                params.timestep_s;
+  }
+  report.outcome = Summarise(report.phases, params);
+  report.outcome.contacts_planned = grasp.contact_link_count;
+  report.outcome.max_contact_offset_m = offset;
+  report.outcome.squeeze_n = squeeze;
+  report.outcome.collision_shape =
+      params.mode == ShakeMode::kExactMesh ? "exact mesh" : "convex hull";
+  return report;
+}
+
 }  // namespace
 
 ShakePart ShakePartFromMesh(const sim::TriangleMesh& mesh_P, const Isometry3d& X_WP,
@@ -305,179 +459,40 @@ ShakePart ShakePartFromMesh(const sim::TriangleMesh& mesh_P, const Isometry3d& X
 ShakeReport ShakeTestReport(const hand::HandModel& hand, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params) {
   CheckParams(params);
-  if (grasp.joints.size() != hand.num_dofs()) {
-    std::ostringstream s;
-    s << "shake: grasp " << grasp.id << " has " << grasp.joints.size() << " joint values, but hand '"
-      << hand.name() << "' has " << hand.num_dofs() << " DOFs";
-    throw InputError(s.str());
-  }
-  if (!grasp.joints.allFinite() || !Finite(grasp.p_WH) || !grasp.q_WH.coeffs().allFinite() ||
-      grasp.q_WH.norm() < 1e-9) {
-    std::ostringstream s;
-    s << "shake: grasp " << grasp.id << " has a non-finite palm pose or joint value";
-    throw InputError(s.str());
-  }
-  // push direction of each contact link: the mean inward normal of its contacts
-  std::map<int, Vector3d> push, point;
-  std::map<int, int> count;
-  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
-    const Contact& c = grasp.contacts[i];
-    const int link = hand.FindLink(c.link);
-    if (link < 0) {
-      std::ostringstream s;
-      s << "shake: grasp " << grasp.id << " contacts[" << i << "].link: expected a link of hand '"
-        << hand.name() << "' (was '" << c.link << "')";
-      throw InputError(s.str());
-    }
-    if (!Finite(c.n_W) || !Finite(c.p_W) || c.n_W.norm() < 1e-9) {
-      std::ostringstream s;
-      s << "shake: grasp " << grasp.id << " contacts[" << i << "]: non-finite point or zero normal";
-      throw InputError(s.str());
-    }
-    push.try_emplace(link, Vector3d::Zero()).first->second += c.n_W.normalized();
-    point.try_emplace(link, Vector3d::Zero()).first->second += c.p_W;
-    ++count[link];
-  }
-  std::vector<int> pushing;
-  std::vector<Vector3d> dirs, points;
-  for (const auto& [link, n] : push) {
-    if (n.norm() < 1e-9) continue;  // normals that cancel: the link is held fixed
-    pushing.push_back(link);
-    dirs.push_back(n.normalized());
-    points.push_back(point[link] / count[link]);
-  }
-  const std::vector<double> share_list = BalancedSqueeze(dirs, points, part.p_WCm);
-  std::map<int, double> share;
-  for (std::size_t i = 0; i < pushing.size(); ++i) share[pushing[i]] = share_list[i];
-  const PreparedPart prepared = PreparePart(part);
-
-  const Isometry3d X_WH = grasp.X_WH();
-  const std::vector<Isometry3d> X_WL = hand::LinkPoses(hand, X_WH, grasp.joints);
-  const double dt = params.timestep_s;
-  const double k = params.max_finger_force_n / params.squeeze_depth_m;  // spring stiffness
-  // The drive's spring is explicit in Bullet: keep omega * dt <= 0.5 with the link's mass.
-  const double min_link_mass = 4 * k * dt * dt;
-
-  // The phases: six palm axes, then the oscillation.
-  std::vector<ShakePhase> phases;
-  const char* names[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  for (int i = 0; i < 6; ++i) {
-    ShakePhase ph;
-    ph.name = names[i];
-    ph.gravity_dir_W = X_WH.linear().col(i / 2) * (i % 2 == 0 ? 1.0 : -1.0);
-    phases.push_back(ph);
-  }
-  if (params.oscillation_s > 0) {
-    ShakePhase ph;
-    ph.name = "oscillate";
-    ph.gravity_dir_W = -Vector3d::UnitZ();
-    phases.push_back(ph);
-  }
-
-  ShakeReport report;
-  double timeline = 0;
-  const double limit_m = params.slip_m, limit_rad = params.slip_angle_rad;
-  for (ShakePhase& ph : phases) {
-    ph.start_s = timeline;
-    const bool oscillate = ph.name == "oscillate";
-    const double hold = oscillate ? params.oscillation_s : params.duration_s;
-    const long settle_steps = std::lround(params.settle_s / dt);
-    const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
-
-    World w;
-    w.world.setGravity(btVector3(0, 0, 0));
-    // hand bodies
-    for (int li = 0; li < hand.num_links(); ++li) {
-      btCompoundShape* shape = LinkShape(w, hand.links()[li]);
-      if (!shape) continue;
-      const auto it = share.find(li);
-      if (it == share.end()) {
-        // fixed: the palm, links without contact, and links whose contact normals cancel
-        w.AddBody(shape, 0, Vector3d::Zero(), Bt(X_WL[li]), kHandGroup, kPartGroup);
-        continue;
-      }
-      double volume = 0;
-      for (const hand::LinkShape& ls : hand.links()[li].shapes) volume += ShapeVolume(ls.shape);
-      const double mass = std::max(params.link_density * volume, min_link_mass);
-      btVector3 inertia;
-      shape->calculateLocalInertia(mass, inertia);
-      btRigidBody* body =
-          w.AddBody(shape, mass, Eig(inertia), Bt(X_WL[li]), kHandGroup, kPartGroup);
-      body->setFlags(body->getFlags() | BT_DISABLE_WORLD_GRAVITY);  // gravity-compensated drive
-      body->setGravity(btVector3(0, 0, 0));
-      // constraint frame F at the link origin, x along the push direction
-      const Vector3d u = push.at(li).normalized();
-      Vector3d a = u.cross(Vector3d::UnitX());
-      if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
-      Matrix3d R_WF;
-      R_WF.col(0) = u;
-      R_WF.col(1) = a.normalized();
-      R_WF.col(2) = u.cross(R_WF.col(1));
-      Isometry3d X_WF = Isometry3d::Identity();
-      X_WF.linear() = R_WF;
-      X_WF.translation() = X_WL[li].translation();
-      const btTransform frame_in_link = Bt(X_WL[li].inverse() * X_WF);
-      auto c = std::make_unique<btGeneric6DofSpring2Constraint>(*body, frame_in_link);
-      const double d = params.squeeze_depth_m;
-      c->setLimit(0, -3 * d, 2 * d);  // yields up to 3 d (then stops), advances up to 2 d
-      for (int axis = 1; axis < 6; ++axis) c->setLimit(axis, 0, 0);
-      c->enableSpring(0, true);
-      c->setStiffness(0, k, false);
-      c->setDamping(0, 2 * std::sqrt(k * mass), true);
-      c->setEquilibriumPoint(0, it->second * d);  // presses with share * F
-      w.world.addConstraint(c.get(), true);
-      w.constraints.push_back(std::move(c));
-    }
-    // the part
-    auto hull = std::make_unique<btConvexHullShape>(
-        prepared.hull_B.data(), static_cast<int>(prepared.hull_B.size() / 3), 3 * sizeof(double));
-    hull->setMargin(kPartMargin);
-    btRigidBody* body = w.AddBody(hull.get(), prepared.mass, prepared.principal_inertia,
-                                  Bt(prepared.X_WB), kPartGroup, kHandGroup | kPartGroup);
-    body->setFriction(params.mu);  // combined friction = product with the hand's 1
-    w.shapes.push_back(std::move(hull));
-
-    for (long s = 1; s <= steps; ++s) {
-      const double t_hold = (s - settle_steps) * dt;  // time since gravity began
-      Vector3d g = Vector3d::Zero();
-      if (s > settle_steps) {
-        const double ramp = params.ramp_s > 0 ? std::min(1.0, t_hold / params.ramp_s) : 1.0;
-        g = params.gravity * ph.gravity_dir_W;
-        if (oscillate) {
-          // the shake: amplitude along palm x, y, z in turn, a third of the phase each
-          const int axis = std::min(2, static_cast<int>(3 * t_hold / hold));
-          g += params.amplitude *
-               std::sin(2 * std::numbers::pi * params.frequency_hz * t_hold) *
-               Vector3d(X_WH.linear().col(axis));
-        }
-        g *= ramp;
-      }
-      body->setGravity(Bt(g));
-      w.world.stepSimulation(dt, 0, dt);
-      const Isometry3d X = Eig(body->getCenterOfMassTransform());
-      const double slip = (X.translation() - prepared.X_WB.translation()).norm();
-      const double angle = RotationAngle(prepared.X_WB.linear().transpose() * X.linear());
-      const bool finite = std::isfinite(slip) && std::isfinite(angle);
-      ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
-      ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);
-      if (!finite || slip > limit_m || angle > limit_rad) {
-        ph.fell_at_s = timeline + s * dt;
-        break;
-      }
-    }
-    timeline += steps * dt;
-    report.outcome.slip_m = std::max(report.outcome.slip_m, ph.slip_m);
-    report.outcome.slip_angle_rad = std::max(report.outcome.slip_angle_rad, ph.slip_angle_rad);
-    if (ph.fell_at_s && !report.outcome.time_to_fall_s) report.outcome.time_to_fall_s = ph.fell_at_s;
-  }
-  report.outcome.passed = !report.outcome.time_to_fall_s;
-  report.phases = std::move(phases);
-  return report;
+  const PreparedGrasp g = PrepareGrasp(hand, grasp, part.p_WCm);
+  const PreparedPart prepared = PreparePart(part, params.mode);
+  return ShakePrepared(hand, g, prepared, params);
 }
 
 ShakeOutcome ShakeTest(const hand::HandModel& hand, const GraspResult& grasp,
                        const ShakePart& part, const ShakeParams& params) {
   return ShakeTestReport(hand, grasp, part, params).outcome;
+}
+
+std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
+                                     const std::vector<GraspResult>& grasps,
+                                     const ShakePart& part, const ShakeParams& params,
+                                     int threads) {
+  if (threads < 1) {
+    std::ostringstream s;
+    s << "shake threads should be at least 1 (was " << threads << ")";
+    throw InputError(s.str());
+  }
+  CheckParams(params);
+  std::vector<PreparedGrasp> prepared;
+  prepared.reserve(grasps.size());
+  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hand, g, part.p_WCm));
+  std::vector<ShakeReport> reports(grasps.size());
+  if (grasps.empty()) return reports;
+  const PreparedPart p = PreparePart(part, params.mode);  // one collision mesh for all
+  // each grasp runs in its own worlds: the result does not depend on which thread ran it
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, grasps.size(), [&](std::size_t i) {
+      reports[i] = ShakePrepared(hand, prepared[i], p, params);
+    });
+  });
+  return reports;
 }
 
 }  // namespace graspsim::planner

@@ -1,19 +1,21 @@
 #pragma once
-// The dynamic shake test of a grasp (README "Shake test"): in Bullet, the part held by the hand
-// in its grasped pose while gravity turns through six directions of the palm frame and then
-// oscillates. Shaking the hand with acceleration a(t) is, in the hand's frame, the same as adding
-// -a(t) to gravity, so the palm stays fixed and the gravity vector moves.
+// The dynamic shake test of a grasp (README "Shake test"): in Bullet (through sim's dynamics
+// world), the part held by the hand in its grasped pose while gravity turns through six
+// directions of the palm frame and then oscillates. Shaking the hand with acceleration a(t) is,
+// in the hand's frame, the same as adding -a(t) to gravity.
 //
-// Hand model: the palm and every link without a contact are fixed bodies. Every link with a
-// contact is a dynamic body tied to the palm by a 6-DOF constraint that is rigid except along
-// its push direction (the mean inward contact normal), where a spring with its rest point
-// `squeeze_depth_m` inside the part presses with `max_finger_force_n` at the grasped pose (so a
-// finger squeezes with a bounded force and yields under load, like a joint position controller
-// with a torque limit). The part: a dynamic body with the given mass, centre of mass and
-// inertia, whose collision shape is the convex hull of its mesh.
+// Exact mode (the default): the part is its exact triangle mesh, static (Bullet's BVH mesh, so
+// every planned contact lies on the surface the fingers touch, concave parts included), and the
+// hand is the body that moves: the palm carries the part's mass and inertia about the part's
+// centre of mass and feels the reversed gravity and shake. Fingers with a contact are bodies
+// driven at their joints by torque-limited position servos (the joint's strength, from
+// published human data), squeezing with the force a person would use for the part's weight.
+// Hull mode (the reference, the implementation before issue 11): the part is a dynamic convex
+// hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
-//   planner::ShakePart part{mesh_W, 0.2, p_WCm};
-//   planner::ShakeOutcome r = planner::ShakeTest(hand, grasp, part, scene.shake.params);
+//   planner::ShakePart part = planner::ShakePartFromMesh(mesh_P, X_WP, 0.2, {}, 1000);
+//   planner::ShakeReport r = planner::ShakeTestReport(hand, grasp, part, params);
+//   std::vector<planner::ShakeReport> all = planner::ShakeGrasps(hand, grasps, part, params, 4);
 
 #include <Eigen/Core>
 #include <optional>
@@ -36,8 +38,12 @@ struct ShakePart {
   std::optional<Eigen::Matrix3d> I_Cm_W;
 };
 
-/// Parameters of the test; lengths in m, times in s, forces in N.
+/// Which collision shape and hand model the test uses (see the top of this file).
+enum class ShakeMode { kExactMesh, kConvexHull };
+
+/// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.
 struct ShakeParams {
+  ShakeMode mode = ShakeMode::kExactMesh;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
   double oscillation_s = 2.0;     ///< duration of the oscillation phase (0: none)
   double gravity = 9.81;          ///< magnitude (m/s^2)
@@ -45,14 +51,32 @@ struct ShakeParams {
   double frequency_hz = 2.0;      ///< oscillation frequency
   double slip_m = 0.01;           ///< the part falls when its centre of mass moves more than this
   double slip_angle_rad = 0.17453292519943295;  ///< ... or it turns more than this
-  double max_finger_force_n = 30; ///< squeeze of each contact link at the grasped pose
+  double max_finger_force_n = 30; ///< hull mode: squeeze of each contact link's spring
   double mu = 0.5;                ///< Coulomb friction between hand and part
-  double timestep_s = 1.0 / 480;  ///< fixed step
+  double timestep_s = 1.0 / 240;  ///< fixed step
+  int solver_iterations = 20;     ///< constraint solver iterations per step
   double settle_s = 0.1;          ///< zero-gravity squeeze before each direction
   double ramp_s = 0.05;           ///< gravity ramps linearly from 0 over this time
   double squeeze_depth_m = 0.005; ///< spring rest point inside the part along the push direction
   double link_density = 1100;     ///< kg/m^3 of the moving links (soft tissue + bone ~ 1.1 g/cm^3)
   double part_density = 1000;     ///< kg/m^3, for ShakePartFromMesh when the scene gives no mass
+  // exact mode: the grip force and the fingers' strength
+  /// Total squeeze = max(min_grip_force_n, grip_safety x mass x (gravity + amplitude) / mu): the
+  /// grip force that carries the largest load of the test by friction, with the ~40% safety
+  /// margin people keep above the slip force (Westling & Johansson 1984, Exp Brain Res 53:277).
+  double grip_safety = 1.4;
+  double min_grip_force_n = 1.0;
+  /// Largest joint torques (flexion, and abduction "of comparable magnitude": Purves & Berme
+  /// 1980, J Biomed Eng 2:285, index finger: up to 1.0 N m at the MCP, 0.6 N m at the PIP
+  /// joint). Joints are matched by name: "*dip*" (half the PIP value, an assumption), "*pip*" or
+  /// "*_ip" (thumb IP), "*mcp*" or "*cmc*"; any other joint (robot hands) gets other_torque_nm.
+  double mcp_torque_nm = 1.0;
+  double pip_torque_nm = 0.6;
+  double dip_torque_nm = 0.3;
+  double other_torque_nm = 1.0;
+  /// Each finger bone weighs at most this fraction of the part (the palm carries the rest, so
+  /// the hand as a whole has the part's mass).
+  double bone_mass_fraction = 0.01;
 };
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm
@@ -63,6 +87,11 @@ struct ShakePhase {
   double start_s = 0;            ///< start on the test's timeline
   double slip_m = 0, slip_angle_rad = 0;   ///< largest in this phase (until it fell)
   std::optional<double> fell_at_s;         ///< timeline time when it exceeded a limit
+  bool fell_while_squeezing = false;       ///< it fell before gravity began
+  bool fell_by_rotation = false;           ///< the angle limit, not the slip limit, was exceeded
+  Eigen::Vector3d slip_direction_H = Eigen::Vector3d::Zero();  ///< at the fall or the worst
+  double worst_s = 0;                      ///< timeline time of the largest slip
+  int contacts_touching_at_end = 0;        ///< contact links touching the part at its end
 };
 
 struct ShakeReport {
@@ -79,6 +108,14 @@ struct ShakeReport {
 /// non-finite values) or bad parameters.
 ShakeReport ShakeTestReport(const hand::HandModel& hand, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params);
+
+/// ShakeTestReport for every grasp, over `threads` worker threads (>= 1); the part's collision
+/// mesh is built once. Results are in the order of `grasps` and bitwise independent of the
+/// thread count. Throws like ShakeTestReport (the first bad grasp), or InputError for threads < 1.
+std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
+                                     const std::vector<GraspResult>& grasps,
+                                     const ShakePart& part, const ShakeParams& params,
+                                     int threads);
 
 /// ShakeTestReport(...).outcome.
 ShakeOutcome ShakeTest(const hand::HandModel& hand, const GraspResult& grasp,

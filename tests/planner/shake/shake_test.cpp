@@ -1,5 +1,7 @@
-// The shake test: a box squeezed between two opposing pads holds when friction can carry its
-// weight (2 mu F > m g) and falls when it cannot; a hand that only touches holds nothing.
+// The shake test on a two-pad hand and a box, where the answers follow from statics: a box
+// squeezed between two opposing pads holds when friction can carry its weight and falls when it
+// cannot (the squeeze capped by the joints' torque), opened or one-sided grasps fall, a heavier
+// box slips more, and the test is deterministic whatever the thread count.
 #include "planner/shake/shake.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +15,10 @@
 namespace graspsim::planner {
 namespace {
 
-// Palm below the box (15 mm gap), two one-link fingers whose capsule pads (radius 8 mm, along
-// y) touch the faces x = -20 mm and x = +20 mm of a 40 mm box centred on the origin.
+// Palm below the box (15 mm gap); two fingers hinged on the palm 40 mm below the box centre,
+// each an arm ending in a capsule pad (radius 8 mm, along y) that touches the faces x = -20 mm
+// and x = +20 mm of a 40 mm box centred on the origin. Turning a finger about y swings its pad
+// along x: the joint presses the pad with its torque / 40 mm.
 const char* kPadHand = R"(name: pads
 units: mm
 links:
@@ -28,21 +32,21 @@ links:
     parent: palm
     joint:
       name: left_joint
-      position: [-28, 0, 0]
+      position: [-28, 0, -40]
       dofs:
-        - {name: left_q, axis: [0, 1, 0], limits_deg: [-10, 10]}
+        - {name: left_q, axis: [0, 1, 0], limits_deg: [-30, 30]}
     shapes:
-      - capsule: {radius: 8, from: [0, -10, 0], to: [0, 10, 0]}
+      - capsule: {radius: 8, from: [0, -10, 40], to: [0, 10, 40]}
   - name: right
     finger: right
     parent: palm
     joint:
       name: right_joint
-      position: [28, 0, 0]
+      position: [28, 0, -40]
       dofs:
-        - {name: right_q, axis: [0, 1, 0], limits_deg: [-10, 10]}
+        - {name: right_q, axis: [0, 1, 0], limits_deg: [-30, 30]}
     shapes:
-      - capsule: {radius: 8, from: [0, -10, 0], to: [0, 10, 0]}
+      - capsule: {radius: 8, from: [0, -10, 40], to: [0, 10, 40]}
 )";
 
 sim::TriangleMesh Box(double h) {
@@ -76,32 +80,42 @@ ShakePart BoxPart(double mass) {
   return p;
 }
 
-ShakeParams FastParams(double mu, double force) {
+ShakeParams FastParams(double mu) {
   ShakeParams p;
   p.mu = mu;
-  p.max_finger_force_n = force;
   p.duration_s = 0.3;
   p.oscillation_s = 0.5;
   return p;
 }
 
+const hand::HandModel& PadHand() {
+  static const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
+  return hand;
+}
+
 TEST(ShakeTest, BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
-  // 2 mu F = 2 * 0.8 * 30 N = 48 N against m g = 1.96 N
-  const ShakeReport r = ShakeTestReport(hand, PadGrasp(), BoxPart(0.2), FastParams(0.8, 30));
+  // squeeze 1.4 m (g + a) / mu = 5.2 N, carried by friction 2 mu (F/2) = 4.1 N > m g = 2 N
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), FastParams(0.8));
   ASSERT_EQ(r.phases.size(), 7u);
   for (const ShakePhase& ph : r.phases) EXPECT_FALSE(ph.fell_at_s) << ph.name;
-  EXPECT_TRUE(r.outcome.passed);
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
   EXPECT_FALSE(r.outcome.time_to_fall_s);
-  EXPECT_LT(r.outcome.slip_m, 0.002);
-  EXPECT_LT(r.outcome.slip_angle_rad, 0.05);
+  EXPECT_EQ(r.outcome.verdict.rfind("held", 0), 0u) << r.outcome.verdict;
+  // the joints yield a little under the load along the pads (2 N at 1 N m / rad on a 40 mm arm)
+  EXPECT_LT(r.outcome.slip_m, 0.005);
+  EXPECT_LT(r.outcome.slip_angle_rad, 0.1);
+  EXPECT_EQ(r.outcome.contacts_planned, 2);
+  EXPECT_EQ(r.outcome.contacts_touching_at_end, 2);
+  EXPECT_EQ(r.outcome.collision_shape, "exact mesh");
+  EXPECT_LT(r.outcome.max_contact_offset_m, 1e-9);  // the contacts lie on the box's faces
+  EXPECT_NEAR(r.outcome.squeeze_n, 1.4 * 0.2 * (9.81 + 5) / 0.8, 1e-9);
 }
 
 TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
-  // 2 mu F = 2 * 0.05 * 10 N = 1 N against m g = 4.9 N
-  const ShakeParams p = FastParams(0.05, 10);
-  const ShakeReport r = ShakeTestReport(hand, PadGrasp(), BoxPart(0.5), p);
+  // the squeeze 1.4 m (g + a) / mu = 207 N is capped by the joints: 1 N m / 40 mm = 25 N per
+  // pad, so friction carries at most 2 mu 25 N = 2.5 N of the weight m g = 4.9 N
+  const ShakeParams p = FastParams(0.05);
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), p);
   EXPECT_FALSE(r.outcome.passed);
   ASSERT_TRUE(r.outcome.time_to_fall_s);
   // gravity along the pads' axis (palm x) is carried by the pads' normal force, not friction
@@ -111,53 +125,115 @@ TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
   ASSERT_TRUE(r.phases[2].fell_at_s);
   EXPECT_TRUE(r.phases[3].fell_at_s);
   EXPECT_DOUBLE_EQ(*r.outcome.time_to_fall_s, *r.phases[2].fell_at_s);
-  // net acceleration >= (m g - 2 mu F) / m = 7.8 m/s^2 after the ramp: falls 10 mm within
-  // sqrt(2 * 0.01 / 7.8) + ramp < 0.11 s of gravity
+  EXPECT_EQ(r.outcome.failed_phase, "+y");
+  EXPECT_FALSE(r.outcome.while_squeezing);
+  EXPECT_GT(r.outcome.slip_direction_H.y(), 0.9);  // it slides along the gravity, palm +y
+  EXPECT_NE(r.outcome.verdict.find("slipped under gravity along palm +y"), std::string::npos)
+      << r.outcome.verdict;
+  // net acceleration >= (m g - 2.5 N) / m = 4.8 m/s^2 after the ramp: falls 10 mm within
+  // sqrt(2 * 0.01 / 4.8) + ramp < 0.11 s of gravity
   const double t_gravity = *r.phases[2].fell_at_s - r.phases[2].start_s - p.settle_s;
   EXPECT_GT(t_gravity, 0);
-  EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 7.8) + p.ramp_s);
+  EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 4.8) + p.ramp_s);
   EXPECT_GE(r.outcome.slip_m, p.slip_m);
 }
 
-TEST(ShakeTest, GraspWithoutContactsFallsAtOnce) {
-  // the pads hover 1 mm off the faces: no contact, no squeeze
-  std::string text = kPadHand;
-  text.replace(text.find("[-28, 0, 0]"), 11, "[-29, 0, 0]");
-  text.replace(text.find("[28, 0, 0]"), 10, "[29, 0, 0]");
-  const hand::HandModel hand = hand::ParseHand(text, "pads.yaml");
+TEST(ShakeTest, GraspWhoseFingersAreOpenedFalls) {
+  // the planned grasp with both joints opened by 0.3 rad: the pads stand 12 mm off the faces
   GraspResult g = PadGrasp();
-  g.contacts.clear();
-  const ShakeParams p = FastParams(0.8, 30);
-  const ShakeReport r = ShakeTestReport(hand, g, BoxPart(0.2), p);
+  g.joints << -0.3, 0.3;
+  const ShakeParams p = FastParams(0.8);
+  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), p);
   EXPECT_FALSE(r.outcome.passed);
   ASSERT_TRUE(r.outcome.time_to_fall_s);
-  // the first direction that the pads cannot carry (+y) drops it in free fall: after the
-  // ramp it moves at least as fast as from rest at full g
-  ASSERT_TRUE(r.phases[2].fell_at_s);
-  EXPECT_DOUBLE_EQ(*r.outcome.time_to_fall_s, *r.phases[2].fell_at_s);
-  const double t_gravity = *r.phases[2].fell_at_s - r.phases[2].start_s - p.settle_s;
-  EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / p.gravity) + p.ramp_s);
-  // and every direction but the one onto the palm (-z: it lands 15 mm lower, beyond the limit)
-  for (int i = 2; i < 6; ++i) EXPECT_TRUE(r.phases[i].fell_at_s) << r.phases[i].name;
+  // the first direction the palm cannot carry (+x: away from the pads' gap, nothing there)
+  ASSERT_TRUE(r.phases[0].fell_at_s);
+  const double t_gravity = *r.phases[0].fell_at_s - r.phases[0].start_s - p.settle_s;
+  EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / p.gravity) + p.ramp_s);  // free fall
+  for (int i = 2; i < 5; ++i) EXPECT_TRUE(r.phases[i].fell_at_s) << r.phases[i].name;
+  EXPECT_LT(r.outcome.contacts_touching_at_end, 2);
+}
+
+TEST(ShakeTest, HeavierPartSlipsMoreWithTheSameGrasp) {
+  // squeeze grows with the weight until the joints' torque caps it (25 N per pad): the 0.2 kg
+  // box is held, the 3 kg one (needs 2 mu F >= m g = 29 N, has 25 N) is not
+  const ShakeParams p = FastParams(0.5);
+  const ShakeOutcome light = ShakeTest(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  const ShakeOutcome heavy = ShakeTest(PadHand(), PadGrasp(), BoxPart(3.0), p);
+  EXPECT_TRUE(light.passed) << light.verdict;
+  EXPECT_FALSE(heavy.passed) << heavy.verdict;
+  EXPECT_GT(heavy.slip_m, light.slip_m);
+  EXPECT_GT(heavy.squeeze_n, light.squeeze_n);
+}
+
+TEST(ShakeTest, OneSidedContactIsEjectedWhileSqueezing) {
+  // only the left pad touches (the right one opened by 0.3 rad): its squeeze shoves the part
+  // away before gravity acts
+  GraspResult g = PadGrasp();
+  g.joints << 0.0, 0.3;
+  g.contacts.pop_back();
+  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), FastParams(0.8));
+  EXPECT_FALSE(r.outcome.passed);
+  EXPECT_TRUE(r.outcome.while_squeezing) << r.outcome.verdict;
+  EXPECT_EQ(r.outcome.failed_phase, "+x");
+  EXPECT_NE(r.outcome.verdict.find("ejected while squeezing"), std::string::npos)
+      << r.outcome.verdict;
+  // the left pad pushes the part along +x, away from itself
+  EXPECT_GT(r.outcome.slip_direction_H.x(), 0.9);
+}
+
+TEST(ShakeTest, HullReferenceModeHoldsTheConvexBoxToo) {
+  ShakeParams p = FastParams(0.8);
+  p.mode = ShakeMode::kConvexHull;
+  p.max_finger_force_n = 30;
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
+  EXPECT_EQ(r.outcome.collision_shape, "convex hull");
+  EXPECT_LT(r.outcome.max_contact_offset_m, 1e-9);  // a box is its own hull
 }
 
 TEST(ShakeTest, IsDeterministic) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
-  const ShakeParams p = FastParams(0.3, 5);
-  const ShakeOutcome a = ShakeTest(hand, PadGrasp(), BoxPart(0.3), p);
-  const ShakeOutcome b = ShakeTest(hand, PadGrasp(), BoxPart(0.3), p);
+  const ShakeParams p = FastParams(0.3);
+  const ShakeOutcome a = ShakeTest(PadHand(), PadGrasp(), BoxPart(0.3), p);
+  const ShakeOutcome b = ShakeTest(PadHand(), PadGrasp(), BoxPart(0.3), p);
   EXPECT_EQ(a.passed, b.passed);
   EXPECT_EQ(a.slip_m, b.slip_m);  // bitwise
   EXPECT_EQ(a.slip_angle_rad, b.slip_angle_rad);
   EXPECT_EQ(a.time_to_fall_s, b.time_to_fall_s);
+  EXPECT_EQ(a.verdict, b.verdict);
+}
+
+TEST(ShakeTest, ShakesManyGraspsTheSameWhateverTheThreadCount) {
+  std::vector<GraspResult> grasps;
+  for (int i = 0; i < 5; ++i) {
+    GraspResult g = PadGrasp();
+    g.id = i;
+    g.joints << -0.05 * i, 0.0;  // the left pad opened more and more
+    grasps.push_back(g);
+  }
+  const ShakeParams p = FastParams(0.5);
+  const std::vector<ShakeReport> one = ShakeGrasps(PadHand(), grasps, BoxPart(0.3), p, 1);
+  const std::vector<ShakeReport> three = ShakeGrasps(PadHand(), grasps, BoxPart(0.3), p, 3);
+  ASSERT_EQ(one.size(), grasps.size());
+  ASSERT_EQ(three.size(), grasps.size());
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    EXPECT_EQ(one[i].outcome.passed, three[i].outcome.passed) << i;
+    EXPECT_EQ(one[i].outcome.slip_m, three[i].outcome.slip_m) << i;  // bitwise
+    EXPECT_EQ(one[i].outcome.slip_angle_rad, three[i].outcome.slip_angle_rad) << i;
+    EXPECT_EQ(one[i].outcome.verdict, three[i].outcome.verdict) << i;
+    // and each is what a single test of that grasp gives
+    EXPECT_EQ(one[i].outcome.slip_m, ShakeTest(PadHand(), grasps[i], BoxPart(0.3), p).slip_m);
+  }
+  // the grasp as planned holds; opened by 0.2 rad (8 mm off the face) it does not
+  EXPECT_TRUE(one[0].outcome.passed) << one[0].outcome.verdict;
+  EXPECT_FALSE(one[4].outcome.passed) << one[4].outcome.verdict;
 }
 
 TEST(ShakeTest, RejectsJointsThatDoNotMatchTheHand) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
   GraspResult g = PadGrasp();
   g.joints = Eigen::VectorXd::Zero(3);
   try {
-    ShakeTest(hand, g, BoxPart(0.2), FastParams(0.8, 30));
+    ShakeTest(PadHand(), g, BoxPart(0.2), FastParams(0.8));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("3 joint values"), std::string::npos) << e.what();
@@ -166,19 +242,35 @@ TEST(ShakeTest, RejectsJointsThatDoNotMatchTheHand) {
 }
 
 TEST(ShakeTest, RejectsAContactOnAnUnknownLink) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
   GraspResult g = PadGrasp();
   g.contacts[1].link = "thumb_distal";
-  EXPECT_THROW(ShakeTest(hand, g, BoxPart(0.2), FastParams(0.8, 30)), InputError);
+  try {
+    ShakeTest(PadHand(), g, BoxPart(0.2), FastParams(0.8));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contacts[1].link"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("thumb_distal"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ShakeTest, RejectsAPartWithoutMass) {
-  const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
-  EXPECT_THROW(ShakeTest(hand, PadGrasp(), BoxPart(0), FastParams(0.8, 30)), InputError);
-  EXPECT_THROW(ShakeTest(hand, PadGrasp(), BoxPart(NAN), FastParams(0.8, 30)), InputError);
+  EXPECT_THROW(ShakeTest(PadHand(), PadGrasp(), BoxPart(0), FastParams(0.8)), InputError);
+  EXPECT_THROW(ShakeTest(PadHand(), PadGrasp(), BoxPart(NAN), FastParams(0.8)), InputError);
   ShakePart empty;
   empty.mass = 1;
-  EXPECT_THROW(ShakeTest(hand, PadGrasp(), empty, FastParams(0.8, 30)), InputError);
+  EXPECT_THROW(ShakeTest(PadHand(), PadGrasp(), empty, FastParams(0.8)), InputError);
+}
+
+TEST(ShakeTest, RejectsBadThreadCountsAndParameters) {
+  EXPECT_THROW(ShakeGrasps(PadHand(), {PadGrasp()}, BoxPart(0.2), FastParams(0.8), 0), InputError);
+  ShakeParams p = FastParams(0.8);
+  p.bone_mass_fraction = 0.5;
+  try {
+    ShakeTest(PadHand(), PadGrasp(), BoxPart(0.2), p);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bone_mass_fraction"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

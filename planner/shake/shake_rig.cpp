@@ -1,0 +1,323 @@
+#include "planner/shake/shake_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+namespace graspsim::planner::shake_internal {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// Collision groups: hand bodies touch only the part.
+constexpr int kPartGroup = 1;
+constexpr int kHandGroup = 2;
+// Collision margin of the hull in the hull mode (m); the hull is shrunk by it first.
+constexpr double kHullMargin = 0.0005;
+// A joint chain whose DOFs all move less than this (rad) is rigid (e.g. finger metacarpals).
+constexpr double kRigidRange = 0.15;
+// Driven angular axes may leave the grasped angle by this much (rad) either way.
+constexpr double kAngleRange = 1.2;
+// A servo reaches its torque limit this far (rad) from its goal when it only holds a posture.
+constexpr double kHoldSpan = 1.0;
+// Servo velocity time constant (s).
+constexpr double kServoTime = 0.02;
+
+double ShapeVolume(const sim::ConvexShape& shape) {
+  constexpr double pi = std::numbers::pi;
+  if (const auto* c = std::get_if<sim::Capsule>(&shape)) {
+    const double r = c->radius();
+    return pi * r * r * 2 * c->half_length() + 4.0 / 3.0 * pi * r * r * r;
+  }
+  const auto& s = std::get<sim::Rss>(shape);
+  const double r = s.radius(), hx = s.half_x(), hy = s.half_y();
+  return 4 * hx * hy * 2 * r + (4 * hx + 4 * hy) * pi * r * r / 2 + 4.0 / 3.0 * pi * r * r * r;
+}
+
+// Half extents of a primitive's bounding box in its own frame.
+Vector3d HalfExtents(const sim::ConvexShape& shape) {
+  if (const auto* c = std::get_if<sim::Capsule>(&shape))
+    return Vector3d(c->radius(), c->radius(), c->half_length() + c->radius());
+  const auto& s = std::get<sim::Rss>(shape);
+  return Vector3d(s.half_x() + s.radius(), s.half_y() + s.radius(), s.radius());
+}
+
+// Diagonal inertia (kg m^2) about the body origin of mass m spread over the boxes of the shapes
+// (each shape's share by volume): the parallel-axis sum, diagonal kept.
+Vector3d BoxInertia(const std::vector<sim::BodyShape>& shapes, double m) {
+  double total = 0;
+  for (const sim::BodyShape& s : shapes) total += ShapeVolume(s.shape);
+  Vector3d I = Vector3d::Zero();
+  for (const sim::BodyShape& s : shapes) {
+    const double mi = total > 0 ? m * ShapeVolume(s.shape) / total : m / shapes.size();
+    const Vector3d e = 2 * HalfExtents(s.shape);
+    const Vector3d c = s.X_BS.translation();
+    const Vector3d box(e.y() * e.y() + e.z() * e.z(), e.x() * e.x() + e.z() * e.z(),
+                       e.x() * e.x() + e.y() * e.y());
+    const Vector3d shift(c.y() * c.y() + c.z() * c.z(), c.x() * c.x() + c.z() * c.z(),
+                         c.x() * c.x() + c.y() * c.y());
+    I += mi * (box / 12 + shift);
+  }
+  return I.cwiseMax(1e-12);
+}
+
+bool IsAncestorOrSelf(const hand::HandModel& hand, int ancestor, int link) {
+  for (int l = link; l >= 0; l = hand.links()[l].parent_link)
+    if (l == ancestor) return true;
+  return false;
+}
+
+// DOFs between a link and the nearest bone above it, proximal first; *parent_bone receives it.
+std::vector<int> JointChain(const hand::HandModel& hand, int link, int* parent_bone) {
+  std::vector<int> chain;
+  int l = link;
+  while (true) {
+    const int d = hand.links()[l].parent_dof;
+    if (d < 0) break;
+    chain.insert(chain.begin(), d);
+    l = hand.dofs()[d].parent_link;
+    if (hand.links()[l].bone || hand.links()[l].parent_dof < 0) break;
+  }
+  *parent_bone = l;
+  return chain;
+}
+
+}  // namespace
+
+double JointTorqueLimit(const std::string& joint, const ShakeParams& p) {
+  const auto has = [&](const char* s) { return joint.find(s) != std::string::npos; };
+  const bool ends_ip = joint.size() >= 3 && joint.compare(joint.size() - 3, 3, "_ip") == 0;
+  if (has("dip")) return p.dip_torque_nm;
+  if (has("pip") || ends_ip) return p.pip_torque_nm;
+  if (has("mcp") || has("cmc")) return p.mcp_torque_nm;
+  return p.other_torque_nm;
+}
+
+Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
+                  const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p) {
+  Rig rig;
+  rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
+                                 kHandGroup);
+  const int n = hand.num_links();
+  // which links become bodies of their own: bones with shapes of a finger that has a contact,
+  // moved by a chain of DOFs with some range
+  std::vector<bool> contact_finger_link(n, false);
+  for (const ContactLink& c : grasp.links) {
+    const std::string& finger = hand.links()[c.link].finger;
+    if (c.link == 0 || finger == "palm") continue;
+    for (int l = 0; l < n; ++l)
+      if (hand.links()[l].finger == finger) contact_finger_link[l] = true;
+  }
+  std::vector<int> owner(n, 0);  // link whose body holds link l (0: the palm)
+  std::vector<std::vector<int>> chain(n);
+  std::vector<int> chain_parent(n, 0);
+  for (int l = 1; l < n; ++l) {
+    const hand::Link& link = hand.links()[l];
+    owner[l] = owner[link.parent_link];
+    if (!link.bone || link.shapes.empty() || !contact_finger_link[l]) continue;
+    int parent_bone = 0;
+    std::vector<int> dofs = JointChain(hand, l, &parent_bone);
+    double range = 0;
+    for (int d : dofs) range = std::max(range, hand.dofs()[d].upper - hand.dofs()[d].lower);
+    if (range < kRigidRange) continue;
+    owner[l] = l;
+    chain[l] = std::move(dofs);
+    chain_parent[l] = owner[parent_bone];
+  }
+  // masses: each bone a small fraction of the part, the palm the rest (the hand weighs the part)
+  std::vector<double> bone_mass(n, 0);
+  double bones = 0;
+  for (int l = 1; l < n; ++l) {
+    if (owner[l] != l) continue;
+    double volume = 0;
+    for (const hand::LinkShape& s : hand.links()[l].shapes) volume += ShapeVolume(s.shape);
+    bone_mass[l] = std::min(p.link_density * volume, p.bone_mass_fraction * part.mass);
+    bones += bone_mass[l];
+  }
+  const double palm_mass = part.mass - bones;
+
+  // squeeze forces of the contact links (N, W)
+  double share_sum = 0;
+  for (const ContactLink& c : grasp.links) share_sum += c.share;
+  const double load = p.gravity + p.amplitude;
+  rig.squeeze_n = std::max(p.min_grip_force_n,
+                           p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
+  std::vector<Vector3d> force(grasp.links.size());
+  for (std::size_t i = 0; i < grasp.links.size(); ++i)
+    force[i] = rig.squeeze_n * grasp.links[i].share / share_sum * grasp.links[i].u_W;
+
+  // joints: a servo per DOF, goal beyond the grasped angle in the squeezing sense
+  std::vector<sim::JointParams> joint(n);
+  std::vector<double> max_gain(n, 0);
+  for (int l = 1; l < n; ++l) {
+    if (owner[l] != l) continue;
+    std::vector<int> dofs = chain[l];
+    std::stable_sort(dofs.begin(), dofs.end(), [&](int a, int b) {
+      return hand.dofs()[a].upper - hand.dofs()[a].lower >
+             hand.dofs()[b].upper - hand.dofs()[b].lower;
+    });
+    // joint frame J at the bone's origin: x the widest DOF's axis, then the others orthogonalised
+    Matrix3d R = Matrix3d::Identity();
+    int k = 0;
+    for (int d : dofs) {
+      if (k == 3) break;
+      Vector3d a = grasp.X_WL[hand.dofs()[d].child_link].linear() * hand.dofs()[d].axis_J;
+      for (int j = 0; j < k; ++j) a -= a.dot(R.col(j)) * R.col(j);
+      if (a.norm() < 0.2) continue;
+      R.col(k++) = a.normalized();
+    }
+    const int driven = k;
+    if (k == 1) {
+      Vector3d a = R.col(0).cross(Vector3d::UnitX());
+      if (a.norm() < 0.3) a = R.col(0).cross(Vector3d::UnitY());
+      R.col(1) = a.normalized();
+      k = 2;
+    }
+    if (k == 2) R.col(2) = R.col(0).cross(R.col(1));
+    sim::JointParams& j = joint[l];
+    j.X_WJ.linear() = R;
+    j.X_WJ.translation() = grasp.X_WL[l].translation();
+    const Vector3d o = j.X_WJ.translation();
+    const double cap = JointTorqueLimit(hand.links()[l].joint, p);
+    for (int axis = 0; axis < driven; ++axis) {
+      const Vector3d e = R.col(axis);
+      // squeeze torque about this axis: the forces of every contact link distal to it
+      double tau = 0, arm_sum = 0, arm_weight = 0;
+      for (std::size_t i = 0; i < grasp.links.size(); ++i) {
+        if (!IsAncestorOrSelf(hand, l, grasp.links[i].link)) continue;
+        const Vector3d r = grasp.links[i].p_W - o;
+        tau += r.cross(force[i]).dot(e);
+        arm_sum += (r - r.dot(e) * e).norm();
+        arm_weight += 1;
+      }
+      const double arm = std::max(0.005, arm_weight > 0 ? arm_sum / arm_weight : 0.05);
+      const double delta = p.squeeze_depth_m / arm;  // goal angle beyond the grasped one
+      sim::JointAxis& ax = j.axes[3 + axis];
+      ax.lower = -kAngleRange;
+      ax.upper = kAngleRange;
+      sim::JointAxis::Servo s;
+      const bool squeezes = std::abs(tau) > 1e-6;
+      s.goal = squeezes ? std::copysign(delta, tau) : 0.0;
+      s.gain = std::max(std::abs(tau) / delta, cap / kHoldSpan);
+      s.floor_effort = 0;
+      s.max_effort = cap;
+      s.time_constant_s = kServoTime;
+      ax.servo = s;
+      max_gain[l] = std::max(max_gain[l], s.gain);
+    }
+  }
+
+  // bodies: the palm at the part's principal frame, then the bones in link frames
+  rig.link_body.assign(n, -1);
+  std::vector<std::vector<sim::BodyShape>> shapes(n);
+  std::vector<Isometry3d> X_WBody(n);
+  X_WBody[0] = part.X_WB;
+  for (int l = 1; l < n; ++l)
+    if (owner[l] == l) X_WBody[l] = grasp.X_WL[l];
+  for (int l = 0; l < n; ++l) {
+    const Isometry3d X_BL = X_WBody[owner[l]].inverse(Eigen::Isometry) * grasp.X_WL[l];
+    for (const hand::LinkShape& s : hand.links()[l].shapes)
+      shapes[owner[l]].push_back({s.shape, X_BL * s.X_LS});
+  }
+  for (int l = 0; l < n; ++l) {
+    if (owner[l] != l || shapes[l].empty()) continue;
+    sim::BodyParams b;
+    b.shapes = shapes[l];
+    b.X_WB = X_WBody[l];
+    b.friction = 1;  // the contact's friction is the product: the part's mu
+    b.group = kHandGroup;
+    b.mask = kPartGroup;
+    if (l == 0) {
+      b.mass = palm_mass;
+      b.inertia_B = part.principal_inertia * (palm_mass / part.mass);
+    } else {
+      b.mass = bone_mass[l];
+      // a bone's inertia is at least gain x (2 dt)^2, which keeps omega dt <= 1/2 for its servo
+      // (bones of a light part are light: without it, Bullet's iterative solver lets the
+      // palm-bone chain twist by degrees)
+      const double dt2 = 4 * p.timestep_s * p.timestep_s;
+      b.inertia_B = BoxInertia(b.shapes, b.mass).cwiseMax(max_gain[l] * dt2);
+    }
+    rig.link_body[l] = world.AddBody(b);
+    rig.hand_bodies.push_back(rig.link_body[l]);
+  }
+  for (int l = 1; l < n; ++l) rig.link_body[l] = rig.link_body[owner[l]];
+  rig.palm = rig.link_body[0];
+  for (int l = 1; l < n; ++l) {
+    if (owner[l] != l || rig.link_body[l] < 0) continue;
+    joint[l].parent = rig.link_body[chain_parent[l]];
+    joint[l].child = rig.link_body[l];
+    world.AddJoint(joint[l]);
+  }
+
+  return rig;
+}
+
+Rig BuildHullRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
+                 const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p) {
+  Rig rig;
+  rig.link_body.assign(hand.num_links(), -1);
+  const double dt = p.timestep_s;
+  const double k = p.max_finger_force_n / p.squeeze_depth_m;  // spring stiffness
+  // the drive's spring is explicit in Bullet: keep omega * dt <= 0.5 with the link's mass
+  const double min_link_mass = 4 * k * dt * dt;
+  for (int li = 0; li < hand.num_links(); ++li) {
+    const hand::Link& link = hand.links()[li];
+    if (link.shapes.empty()) continue;
+    sim::BodyParams b;
+    for (const hand::LinkShape& s : link.shapes) b.shapes.push_back({s.shape, s.X_LS});
+    b.X_WB = grasp.X_WL[li];
+    b.group = kHandGroup;
+    b.mask = kPartGroup;
+    const auto it = std::find_if(grasp.links.begin(), grasp.links.end(),
+                                 [&](const ContactLink& c) { return c.link == li; });
+    if (it == grasp.links.end()) {
+      // fixed: the palm, links without contact, and links whose contact normals cancel
+      rig.link_body[li] = world.AddBody(b);
+      continue;
+    }
+    double volume = 0;
+    for (const hand::LinkShape& s : link.shapes) volume += ShapeVolume(s.shape);
+    b.mass = std::max(p.link_density * volume, min_link_mass);
+    b.inertia_B = BoxInertia(b.shapes, b.mass);
+    const int body = world.AddBody(b);
+    rig.link_body[li] = body;
+    // constraint frame F at the link origin, x along the push direction
+    const Vector3d u = it->u_W;
+    Vector3d a = u.cross(Vector3d::UnitX());
+    if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
+    sim::JointParams j;
+    j.parent = -1;
+    j.child = body;
+    j.X_WJ.linear().col(0) = u;
+    j.X_WJ.linear().col(1) = a.normalized();
+    j.X_WJ.linear().col(2) = u.cross(a.normalized());
+    j.X_WJ.translation() = grasp.X_WL[li].translation();
+    const double d = p.squeeze_depth_m;
+    sim::JointAxis& x = j.axes[0];
+    x.lower = -3 * d;  // yields up to 3 d (then stops), advances up to 2 d
+    x.upper = 2 * d;
+    x.stiffness = k;
+    x.damping_ratio = 1;
+    x.equilibrium = it->share * d;  // presses with share * F
+    world.AddJoint(j);
+  }
+  sim::BodyParams b;
+  b.hull_B = part.hull_B;
+  b.hull_margin_m = kHullMargin;
+  b.mass = part.mass;
+  b.inertia_B = part.principal_inertia;
+  b.X_WB = part.X_WB;
+  b.friction = p.mu;  // combined friction = product with the hand's 1
+  b.group = kPartGroup;
+  b.mask = kHandGroup | kPartGroup;
+  rig.part = world.AddBody(b);
+  rig.squeeze_n = 0;
+  for (const ContactLink& c : grasp.links) rig.squeeze_n += c.share * p.max_finger_force_n;
+  return rig;
+}
+
+}  // namespace graspsim::planner::shake_internal

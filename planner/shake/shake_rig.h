@@ -1,0 +1,68 @@
+#pragma once
+// Internal to planner/shake: the part and the hand of one shake phase placed in a
+// sim::DynamicsWorld, for the exact mode (static exact mesh, moving hand driven at its joints)
+// and the hull mode (the reference: dynamic convex hull, fixed palm, sprung contact links).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "hand/hand_model.h"
+#include "planner/shake/shake.h"
+#include "sim/collision_world.h"
+#include "sim/dynamics_world.h"
+
+namespace graspsim::planner::shake_internal {
+
+/// The part, prepared once per part: its principal frame B at the centre of mass, and the shape
+/// the mode collides with.
+struct PreparedPart {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();
+  double mass = 0;
+  std::shared_ptr<const sim::CollisionMesh> mesh_W;  ///< exact mode: the mesh, world frame
+  std::vector<Eigen::Vector3d> hull_B;               ///< hull mode: hull shrunk by its margin
+};
+
+/// A link of the grasp that has contacts: its push direction (mean inward normal, unit), the
+/// mean contact point, and its share of the squeeze (largest 1).
+struct ContactLink {
+  int link = 0;
+  Eigen::Vector3d u_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double share = 1;
+};
+
+/// A grasp, checked and prepared once: palm and link poses, contact links.
+struct PreparedGrasp {
+  Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> X_WL;
+  std::vector<ContactLink> links;            ///< links with contacts whose normals do not cancel
+  std::vector<Eigen::Vector3d> contact_points_W;
+  int contact_link_count = 0;                ///< distinct links named by the contacts
+};
+
+/// What was placed in the world.
+struct Rig {
+  int part = -1;                 ///< the part's body
+  int palm = -1;                 ///< exact mode: the moving palm body (carries the part's mass)
+  std::vector<int> hand_bodies;  ///< exact mode: every dynamic hand body (palm first)
+  std::vector<int> link_body;    ///< body holding each hand link (-1: none)
+  double squeeze_n = 0;          ///< total squeeze the hand aims for
+};
+
+/// Exact mode: the part as a static exact mesh, the palm as a body with the part's mass and
+/// inertia about its centre of mass, the bones of every finger with a contact as bodies joined
+/// by torque-limited servos at their joints, the other links fixed to the palm.
+Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
+                  const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& params);
+
+/// Hull mode (the implementation before issue 11): the part as a dynamic convex hull, every
+/// link without a contact fixed, every contact link pressed by a spring along its push direction.
+Rig BuildHullRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
+                 const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& params);
+
+/// Joint torque limit (N m) of a hand joint, by its name (see ShakeParams).
+double JointTorqueLimit(const std::string& joint, const ShakeParams& params);
+
+}  // namespace graspsim::planner::shake_internal

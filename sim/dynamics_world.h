@@ -1,0 +1,136 @@
+#pragma once
+// Rigid-body dynamics for the shake test, backed by Bullet (double precision); no Bullet type
+// appears here. Bodies are compounds of convex primitives or one convex hull; static bodies may
+// also be an exact triangle mesh (the CollisionMesh's BVH, shared read-only between worlds).
+// Joints tie a body to another body (or to the world) with six axes in a joint frame J, each
+// locked, free within a range, sprung, or driven by a torque-limited position servo.
+//
+//   sim::DynamicsWorld w({.timestep_s = 1.0 / 240});
+//   const int part = w.AddStaticMesh(mesh, X_WM, 0.5);
+//   const int palm = w.AddBody(palm_body);
+//   w.SetBodyAcceleration(palm, g_W);
+//   for (int s = 0; s < n; ++s) w.Step();
+//
+// One world per thread; a world is deterministic (same calls, same results, bit for bit).
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "sim/collision_world.h"
+
+namespace graspsim::sim {
+
+/// Solver settings of a world.
+struct DynamicsParams {
+  double timestep_s = 1.0 / 240;  ///< fixed step (s), > 0
+  int solver_iterations = 30;     ///< sequential-impulse iterations per step, >= 1
+};
+
+/// A convex primitive fixed to a body at X_BS in the body frame B.
+struct BodyShape {
+  ConvexShape shape = Capsule(0.01, 0.0);
+  Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();
+};
+
+/// A rigid body. Its frame B is at its centre of mass with principal axes, so that its inertia
+/// is the diagonal `inertia_B`. Collision shape: `shapes` (a compound) or, when `hull_B` is not
+/// empty, the convex hull of those points (Bullet's collision margin `hull_margin_m` taken from
+/// inside it).
+struct BodyParams {
+  std::vector<BodyShape> shapes;
+  std::vector<Eigen::Vector3d> hull_B;
+  double hull_margin_m = 0;
+  double mass = 0;                                    ///< kg; 0 = static
+  Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();  ///< principal moments (kg m^2)
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double friction = 1;  ///< Coulomb coefficient; a contact's is the product of both bodies'
+  int group = 1;        ///< collision group bits
+  int mask = -1;        ///< groups this body collides with (both sides must agree)
+};
+
+/// One axis of a joint, in the joint frame J: axes 0-2 translate along x, y, z of J (m), axes
+/// 3-5 turn about them (rad; Bullet's XYZ Euler angles of the child's J relative to the
+/// parent's, so keep the y angle within +-90 deg). The default is locked.
+struct JointAxis {
+  double lower = 0, upper = 0;  ///< range; lower == upper: locked; lower > upper: free
+  /// Spring towards `equilibrium` with `stiffness` (N/m or N m/rad) and `damping_ratio`
+  /// (relative to critical for the child's mass), when stiffness > 0.
+  double stiffness = 0, damping_ratio = 0, equilibrium = 0;
+  /// Torque-limited position servo (angular axes), when set: each step the axis is driven
+  /// towards `goal` at speed (goal - angle) / time_constant_s with a force or torque of at most
+  /// min(max_effort, floor_effort + gain * |goal - angle|) (N or N m; gain per m or rad).
+  struct Servo {
+    double goal = 0;
+    double gain = 0;
+    double floor_effort = 0;
+    double max_effort = 0;
+    double time_constant_s = 0.02;
+  };
+  std::optional<Servo> servo;
+};
+
+/// A joint between body `parent` (-1: the world) and body `child`; J given in the world frame at
+/// the bodies' current poses.
+struct JointParams {
+  int parent = -1;
+  int child = 0;
+  Eigen::Isometry3d X_WJ = Eigen::Isometry3d::Identity();
+  std::array<JointAxis, 6> axes;
+};
+
+/// A world of rigid bodies, static meshes and joints, stepped with a fixed time step.
+class DynamicsWorld {
+ public:
+  /// Throws InputError on a non-positive time step or iteration count.
+  explicit DynamicsWorld(const DynamicsParams& params);
+  ~DynamicsWorld();
+  DynamicsWorld(const DynamicsWorld&) = delete;
+  DynamicsWorld& operator=(const DynamicsWorld&) = delete;
+
+  /// Adds a body; returns its index (bodies and static meshes share one index space). Throws
+  /// InputError on a negative or non-finite mass, a dynamic body with a non-positive moment, a
+  /// non-rigid pose, no shape at all, or a hull of fewer than 4 points.
+  int AddBody(const BodyParams& body);
+  /// Adds a static exact triangle mesh at X_WM (the mesh's BVH is shared, not copied). Throws
+  /// InputError on a null mesh or a bad pose.
+  int AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh, const Eigen::Isometry3d& X_WM,
+                    double friction, int group = 1, int mask = -1);
+  /// Adds a joint; returns its index. Throws InputError on a bad body index or pose.
+  int AddJoint(const JointParams& joint);
+
+  /// Uniform acceleration field on body `index` (m/s^2, W), e.g. gravity; 0 at the start.
+  void SetBodyAcceleration(int index, const Eigen::Vector3d& a_W);
+  /// Constant external torque on body `index` (N m, W), applied every step until changed.
+  void SetBodyTorque(int index, const Eigen::Vector3d& tau_W);
+  /// Mass of body `index` (kg; 0 for static bodies).
+  double BodyMass(int index) const;
+  /// Advances one time step (servos first, then Bullet's step).
+  void Step();
+
+  /// Pose of body `index` (its frame B: centre of mass, principal axes).
+  Eigen::Isometry3d BodyPose(int index) const;
+  /// Linear velocity of body `index`'s centre of mass (m/s, W).
+  Eigen::Vector3d BodyVelocity(int index) const;
+  /// Current angle or offset of axis `axis` (0-5) of joint `joint`.
+  double JointPosition(int joint, int axis) const;
+  /// Pairs of bodies (a < b) whose contact manifolds hold a point closer than `max_distance`
+  /// (m; negative = penetrating) after the last step.
+  std::vector<std::pair<int, int>> TouchingPairs(double max_distance) const;
+  /// Signed distance (m) from the point p_W to the surface of static mesh or hull body `index`:
+  /// the distance to the nearest triangle for a mesh (unsigned), the signed distance to the
+  /// hull's face planes grown by its margin for a hull (negative inside). Throws InputError for a
+  /// body that is neither.
+  double SurfaceDistance(int index, const Eigen::Vector3d& p_W) const;
+  int num_bodies() const;
+  double time_s() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graspsim::sim

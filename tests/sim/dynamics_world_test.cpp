@@ -1,0 +1,80 @@
+// sim::DynamicsWorld: bodies on exact static meshes, joints with servos, determinism.
+#include "sim/dynamics_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/error.h"
+#include "sim/triangle_mesh.h"
+
+namespace graspsim::sim {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+// Axis-aligned box [-a, a]^2 x [-c, c] about the origin, outward winding.
+TriangleMesh Box(double a, double c) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? a : -a, i & 2 ? a : -a, i & 4 ? c : -c);
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+Isometry3d At(const Vector3d& p) {
+  Isometry3d X = Isometry3d::Identity();
+  X.translation() = p;
+  return X;
+}
+
+// A capsule (radius 1 cm, lying along x) of 0.1 kg, `height` above the origin.
+BodyParams Capsule(double height) {
+  BodyParams b;
+  Isometry3d X_BS = Isometry3d::Identity();
+  X_BS.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();
+  b.shapes.push_back({sim::Capsule(0.01, 0.02), X_BS});
+  b.mass = 0.1;
+  b.inertia_B = Vector3d(1e-5, 2e-5, 2e-5);
+  b.X_WB = At(Vector3d(0, 0, height));
+  return b;
+}
+
+TEST(DynamicsWorld, DropsACapsuleOntoAStaticMeshWhereItRestsOnTheSurface) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const int table = w.AddStaticMesh(CollisionMesh::Build(Box(0.1, 0.05)), Isometry3d::Identity(), 0.5, 1, 2);
+  BodyParams cb = Capsule(0.1); cb.group = 2; cb.mask = 1;
+  const int capsule = w.AddBody(cb);
+  w.SetBodyAcceleration(capsule, Vector3d(0, 0, -9.81));
+  for (int s = 0; s < 480; ++s) w.Step();
+  // resting on the top face z = 0.05: the capsule's axis one radius above it
+  EXPECT_NEAR(w.BodyPose(capsule).translation().z(), 0.06, 1e-3);
+  EXPECT_LT(w.BodyVelocity(capsule).norm(), 1e-3);
+  const auto pairs = w.TouchingPairs(1e-4);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], std::make_pair(table, capsule));
+}
+
+TEST(DynamicsWorld, ServoTurnsTheChildToItsGoalAboutTheJointAxis) {
+  DynamicsWorld w({1.0 / 240, 20});
+  BodyParams b = Capsule(0.0);
+  const int body = w.AddBody(b);
+  JointParams j;
+  j.parent = -1;
+  j.child = body;
+  j.X_WJ = Isometry3d::Identity();
+  j.X_WJ.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();  // J.x = -z of W
+  j.axes[3].lower = -1;
+  j.axes[3].upper = 1;
+  j.axes[3].servo = JointAxis::Servo{0.3, 1.0, 0.0, 1.0, 0.02};
+  w.AddJoint(j);
+  for (int s = 0; s < 240; ++s) w.Step();
+  EXPECT_NEAR(w.JointPosition(0, 3), 0.3, 1e-3);
+  const Eigen::AngleAxisd turn(w.BodyPose(body).linear());
+  EXPECT_NEAR(turn.angle(), 0.3, 1e-3);
+  EXPECT_NEAR(turn.axis().dot(Vector3d(0, 0, -1)), 1.0, 1e-6);
+}
+}  // namespace
+}  // namespace graspsim::sim
