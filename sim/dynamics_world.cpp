@@ -80,7 +80,7 @@ struct DynamicsWorld::Impl {
   };
   struct Joint {
     std::unique_ptr<btGeneric6DofSpring2Constraint> constraint;
-    std::array<std::optional<JointAxis::Servo>, 3> servos;  // angular axes
+    std::array<std::optional<JointAxis::Drive>, 3> drives;  // angular axes
   };
 
   DynamicsParams params;
@@ -255,19 +255,20 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
       c.setDamping(axis, 2 * ax.damping_ratio * std::sqrt(ax.stiffness * child_mass), true);
       c.setEquilibriumPoint(axis, ax.equilibrium);
     }
-    if (ax.servo) {
-      if (axis < 3) throw InputError("joint servo should drive an angular axis 3-5 (was linear)");
-      const JointAxis::Servo& sv = *ax.servo;
-      if (!(std::isfinite(sv.goal) && sv.gain >= 0 && sv.floor_effort >= 0 &&
-            sv.max_effort >= 0 && sv.time_constant_s > 0)) {
-        throw InputError("joint servo should have a finite goal and gains, efforts >= 0 and a "
-                         "positive time constant");
+    if (ax.drive) {
+      if (axis < 3) throw InputError("joint drive should drive an angular axis 3-5 (was linear)");
+      const JointAxis::Drive& d = *ax.drive;
+      if (!(std::isfinite(d.target) && std::isfinite(d.feedforward) && d.stiffness > 0 &&
+            d.max_effort >= 0 && std::isfinite(d.stiffness) && std::isfinite(d.max_effort) &&
+            d.time_constant_s > 0)) {
+        throw InputError("joint drive should have a finite target and feed-forward, a positive "
+                         "stiffness and time constant, and a max effort >= 0");
       }
       c.enableMotor(axis, true);
       c.setServo(axis, false);
       c.setTargetVelocity(axis, 0);
       c.setMaxMotorForce(axis, 0);
-      j.servos[axis - 3] = sv;
+      j.drives[axis - 3] = d;
     }
   }
   impl_->world.addConstraint(&c, /*disableCollisionsBetweenLinkedBodies=*/true);
@@ -295,21 +296,22 @@ double DynamicsWorld::BodyMass(int index) const {
 void DynamicsWorld::Step() {
   for (Impl::Body& b : impl_->bodies)
     if (!b.torque_W.isZero()) b.body->applyTorque(ToBt(b.torque_W));
-  // servos: a velocity target towards the goal with a bounded, error-dependent effort
+  // joint drives: the torque of each driven axis, applied through Bullet's motor
   for (Impl::Joint& j : impl_->joints) {
     bool any = false;
-    for (const auto& s : j.servos) any = any || s.has_value();
+    for (const auto& d : j.drives) any = any || d.has_value();
     if (!any) continue;
     j.constraint->calculateTransforms();
     for (int k = 0; k < 3; ++k) {
-      if (!j.servos[k]) continue;
-      const JointAxis::Servo& s = *j.servos[k];
+      if (!j.drives[k]) continue;
+      const JointAxis::Drive& d = *j.drives[k];
       // Bullet's angle and motor velocity are the parent's turn relative to the child: negated,
       // so that positive is the child's turn about +x, +y, +z of J
-      const double error = s.goal + j.constraint->getAngle(k);
-      j.constraint->setTargetVelocity(3 + k, -error / s.time_constant_s);
-      j.constraint->setMaxMotorForce(
-          3 + k, std::min(s.max_effort, s.floor_effort + s.gain * std::abs(error)));
+      const double angle = -j.constraint->getAngle(k);
+      const double tau = std::clamp(d.feedforward + d.stiffness * (d.target - angle),
+                                    -d.max_effort, d.max_effort);
+      j.constraint->setTargetVelocity(3 + k, -tau / (d.stiffness * d.time_constant_s));
+      j.constraint->setMaxMotorForce(3 + k, std::abs(tau));
     }
   }
   const double dt = impl_->params.timestep_s;

@@ -3,7 +3,7 @@
 // appears here. Bodies are compounds of convex primitives or one convex hull; static bodies may
 // also be an exact triangle mesh (the CollisionMesh's BVH, shared read-only between worlds).
 // Joints tie a body to another body (or to the world) with six axes in a joint frame J, each
-// locked, free within a range, sprung, or driven by a torque-limited position servo.
+// locked, free within a range, sprung, or turned by a torque-limited PD drive.
 //
 //   sim::DynamicsWorld w({.timestep_s = 1.0 / 240});
 //   const int part = w.AddStaticMesh(mesh, X_WM, 0.5);
@@ -60,17 +60,21 @@ struct JointAxis {
   /// Spring towards `equilibrium` with `stiffness` (N/m or N m/rad) and `damping_ratio`
   /// (relative to critical for the child's mass), when stiffness > 0.
   double stiffness = 0, damping_ratio = 0, equilibrium = 0;
-  /// Torque-limited position servo (angular axes), when set: each step the axis is driven
-  /// towards `goal` at speed (goal - angle) / time_constant_s with a force or torque of at most
-  /// min(max_effort, floor_effort + gain * |goal - angle|) (N or N m; gain per m or rad).
-  struct Servo {
-    double goal = 0;
-    double gain = 0;
-    double floor_effort = 0;
+  /// Torque-limited drive of an angular axis (a position controller with a feed-forward
+  /// torque), when set: each step its torque is
+  ///   tau = clamp(feedforward + stiffness (target - angle), -max_effort, max_effort)
+  /// (N m; angle in rad, positive = the child turned about +axis relative to the parent),
+  /// applied by Bullet's joint motor as an implicit constraint: at most |tau|, in tau's sense,
+  /// and only until the axis turns at tau / (stiffness time_constant_s) (so an unloaded drive
+  /// settles where tau = 0 instead of overshooting).
+  struct Drive {
+    double target = 0;
+    double feedforward = 0;
+    double stiffness = 0;
     double max_effort = 0;
     double time_constant_s = 0.02;
   };
-  std::optional<Servo> servo;
+  std::optional<Drive> drive;
 };
 
 /// A joint between body `parent` (-1: the world) and body `child`; J given in the world frame at
@@ -108,7 +112,7 @@ class DynamicsWorld {
   void SetBodyTorque(int index, const Eigen::Vector3d& tau_W);
   /// Mass of body `index` (kg; 0 for static bodies).
   double BodyMass(int index) const;
-  /// Advances one time step (servos first, then Bullet's step).
+  /// Advances one time step (joint drives first, then Bullet's step).
   void Step();
 
   /// Pose of body `index` (its frame B: centre of mass, principal axes).

@@ -2,6 +2,7 @@
 
 #include "planner/quality/quality.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdio>
+#include <cstdlib>
 
 #include "hand/kinematics.h"
 #include "planner/shake/shake_rig.h"
@@ -313,8 +315,10 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
     const Isometry3d X = w.BodyPose(mover);
     Vector3d d_H;
     double angle;
+    Isometry3d T_dbg = Isometry3d::Identity();
     if (exact) {
       const Isometry3d T = X.inverse(Eigen::Isometry) * X_WM0;  // part frame in today's palm
+      T_dbg = T;
       d_H = R_HW * X_WM0.linear() * T.translation();
       angle = Eigen::AngleAxisd(T.linear()).angle();
     } else {
@@ -322,6 +326,11 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
       angle = Eigen::AngleAxisd(X_WM0.linear().transpose() * X.linear()).angle();
     }
     const double slip = d_H.norm();
+    if (std::getenv("SHAKE_DEBUG") && ph.name == "+x" && s % 4 == 0) {
+      std::fprintf(stderr, "s %ld slip %.5f ang %.4f d_H %.3f %.3f %.3f touching %zu |", s, d_H.norm(), Eigen::AngleAxisd(T_dbg.linear()).angle(), d_H.x(), d_H.y(), d_H.z(), w.TouchingPairs(0.5e-3).size());
+      for (int j = 0; j < 6 && j < 40; ++j) std::fprintf(stderr, " %.3f", w.JointPosition(j, 3));
+      std::fprintf(stderr, "\n");
+    }
     const bool finite = std::isfinite(slip) && std::isfinite(angle);
     ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
     ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);

@@ -21,10 +21,10 @@ constexpr double kHullMargin = 0.0005;
 constexpr double kRigidRange = 0.15;
 // Driven angular axes may leave the grasped angle by this much (rad) either way.
 constexpr double kAngleRange = 1.2;
-// A servo reaches its torque limit this far (rad) from its goal when it only holds a posture.
-constexpr double kHoldSpan = 1.0;
-// Servo velocity time constant (s).
-constexpr double kServoTime = 0.02;
+// A joint drive reaches its torque cap this far (rad) from the grasped angle.
+constexpr double kHoldSpan = 0.5;
+// Time constant of the joint drives (s).
+constexpr double kDriveTime = 0.02;
 
 double ShapeVolume(const sim::ConvexShape& shape) {
   constexpr double pi = std::numbers::pi;
@@ -149,7 +149,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   for (std::size_t i = 0; i < grasp.links.size(); ++i)
     force[i] = rig.squeeze_n * grasp.links[i].share / share_sum * grasp.links[i].u_W;
 
-  // joints: a servo per DOF, goal beyond the grasped angle in the squeezing sense
+  // joints: a drive per DOF holding the grasped angle and pressing with the squeeze torque
   std::vector<sim::JointParams> joint(n);
   std::vector<double> max_gain(n, 0);
   for (int l = 1; l < n; ++l) {
@@ -177,6 +177,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
       k = 2;
     }
     if (k == 2) R.col(2) = R.col(0).cross(R.col(1));
+    if (R.determinant() < 0) R.col(2) = -R.col(2);  // a right-handed frame (servos use its axes)
     sim::JointParams& j = joint[l];
     j.X_WJ.linear() = R;
     j.X_WJ.translation() = grasp.X_WL[l].translation();
@@ -185,28 +186,25 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
     for (int axis = 0; axis < driven; ++axis) {
       const Vector3d e = R.col(axis);
       // squeeze torque about this axis: the forces of every contact link distal to it
-      double tau = 0, arm_sum = 0, arm_weight = 0;
+      double tau = 0;
       for (std::size_t i = 0; i < grasp.links.size(); ++i) {
         if (!IsAncestorOrSelf(hand, l, grasp.links[i].link)) continue;
         const Vector3d r = grasp.links[i].p_W - o;
         tau += r.cross(force[i]).dot(e);
-        arm_sum += (r - r.dot(e) * e).norm();
-        arm_weight += 1;
       }
-      const double arm = std::max(0.005, arm_weight > 0 ? arm_sum / arm_weight : 0.05);
-      const double delta = p.squeeze_depth_m / arm;  // goal angle beyond the grasped one
       sim::JointAxis& ax = j.axes[3 + axis];
       ax.lower = -kAngleRange;
       ax.upper = kAngleRange;
-      sim::JointAxis::Servo s;
-      const bool squeezes = std::abs(tau) > 1e-6;
-      s.goal = squeezes ? std::copysign(delta, tau) : 0.0;
-      s.gain = std::max(std::abs(tau) / delta, cap / kHoldSpan);
-      s.floor_effort = 0;
-      s.max_effort = cap;
-      s.time_constant_s = kServoTime;
-      ax.servo = s;
-      max_gain[l] = std::max(max_gain[l], s.gain);
+      // at the grasped angle the drive presses with exactly tau (so the squeeze forces are the
+      // balanced ones); away from it, it pulls back with stiffness; never beyond the joint's cap
+      sim::JointAxis::Drive d;
+      d.target = 0;
+      d.feedforward = std::clamp(tau, -cap, cap);
+      d.stiffness = cap / kHoldSpan;
+      d.max_effort = cap;
+      d.time_constant_s = kDriveTime;
+      ax.drive = d;
+      max_gain[l] = std::max(max_gain[l], d.stiffness);
     }
   }
 
@@ -235,9 +233,9 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
       b.inertia_B = part.principal_inertia * (palm_mass / part.mass);
     } else {
       b.mass = bone_mass[l];
-      // a bone's inertia is at least gain x (2 dt)^2, which keeps omega dt <= 1/2 for its servo
-      // (bones of a light part are light: without it, Bullet's iterative solver lets the
-      // palm-bone chain twist by degrees)
+      // a bone's inertia is at least stiffness x (2 dt)^2: its explicit drive then keeps
+      // omega dt <= 1/2 (and a light part's light bones do not let Bullet's iterative solver
+      // twist the palm-bone chain by degrees)
       const double dt2 = 4 * p.timestep_s * p.timestep_s;
       b.inertia_B = BoxInertia(b.shapes, b.mass).cwiseMax(max_gain[l] * dt2);
     }

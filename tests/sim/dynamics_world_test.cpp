@@ -37,7 +37,7 @@ BodyParams Capsule(double height) {
   X_BS.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();
   b.shapes.push_back({sim::Capsule(0.01, 0.02), X_BS});
   b.mass = 0.1;
-  b.inertia_B = Vector3d(1e-5, 2e-5, 2e-5);
+  b.inertia_B = Vector3d(1e-4, 1e-4, 1e-4);
   b.X_WB = At(Vector3d(0, 0, height));
   return b;
 }
@@ -57,7 +57,7 @@ TEST(DynamicsWorld, DropsACapsuleOntoAStaticMeshWhereItRestsOnTheSurface) {
   EXPECT_EQ(pairs[0], std::make_pair(table, capsule));
 }
 
-TEST(DynamicsWorld, ServoTurnsTheChildToItsGoalAboutTheJointAxis) {
+TEST(DynamicsWorld, DriveTurnsTheChildToItsTargetAboutTheJointAxis) {
   DynamicsWorld w({1.0 / 240, 20});
   BodyParams b = Capsule(0.0);
   const int body = w.AddBody(b);
@@ -68,7 +68,7 @@ TEST(DynamicsWorld, ServoTurnsTheChildToItsGoalAboutTheJointAxis) {
   j.X_WJ.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();  // J.x = -z of W
   j.axes[3].lower = -1;
   j.axes[3].upper = 1;
-  j.axes[3].servo = JointAxis::Servo{0.3, 1.0, 0.0, 1.0, 0.02};
+  j.axes[3].drive = JointAxis::Drive{0.3, 0.0, 1.0, 1.0, 0.02};
   w.AddJoint(j);
   for (int s = 0; s < 240; ++s) w.Step();
   EXPECT_NEAR(w.JointPosition(0, 3), 0.3, 1e-3);
