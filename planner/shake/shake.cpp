@@ -13,8 +13,6 @@
 #include <sstream>
 #include <cstdio>
 #include <cstdlib>
-#include <cstdio>
-#include <cstdlib>
 
 #include "hand/kinematics.h"
 #include "planner/shake/shake_rig.h"
@@ -73,9 +71,9 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.pip_torque_nm, "pip_torque_nm");
   CheckNonNegative(p.dip_torque_nm, "dip_torque_nm");
   CheckNonNegative(p.other_torque_nm, "other_torque_nm");
-  if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.05)) {
+  if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.1)) {
     std::ostringstream s;
-    s << "shake parameter bone_mass_fraction should be in (0, 0.05] (was "
+    s << "shake parameter bone_mass_fraction should be in (0, 0.1] (was "
       << p.bone_mass_fraction << ")";
     throw InputError(s.str());
   }
@@ -139,45 +137,63 @@ PreparedPart PreparePart(const ShakePart& part, ShakeMode mode) {
   return out;
 }
 
-// Squeeze share of each contact link, in [0, 1] with the largest 1: the non-negative weights
-// w (sum fixed) that minimise the net squeeze wrench |sum_i w_i [u_i; (p_i - c) x u_i / r]|,
-// by projected gradient descent on the simplex. Equal pushes would not balance a thumb against
-// four fingers: the part would be shoved across the palm before any gravity acts on it.
-std::vector<double> BalancedSqueeze(const std::vector<Vector3d>& u, const std::vector<Vector3d>& p,
-                                    const Vector3d& c) {
+// Squeeze force of each contact link (relative units): the forces f_i, each inside its friction
+// cone at half the friction coefficient with a normal component (along the inward normal u_i)
+// of at least 1, whose net wrench |sum_i [f_i; (p_i - c) x f_i / r]| is smallest, by projected
+// gradient descent. Pushing along the normals alone cannot balance fingertips that all lie
+// above a ball's equator; equal pushes would not balance a thumb against four fingers.
+std::vector<Vector3d> BalancedSqueeze(const std::vector<Vector3d>& u, const std::vector<Vector3d>& p,
+                                      const Vector3d& c, double mu) {
   const int n = static_cast<int>(u.size());
   if (n == 0) return {};
   double r = 1e-3;
   for (const Vector3d& pi : p) r = std::max(r, (pi - c).norm());
-  Eigen::MatrixXd A(6, n);
+  Eigen::MatrixXd A(6, 3 * n);
   for (int i = 0; i < n; ++i) {
-    A.col(i).head<3>() = u[i];
-    A.col(i).tail<3>() = (p[i] - c).cross(u[i]) / r;
+    A.block<3, 3>(0, 3 * i) = Matrix3d::Identity();
+    const Vector3d d = (p[i] - c) / r;
+    Matrix3d cross;
+    cross << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
+    A.block<3, 3>(3, 3 * i) = cross;
   }
   const Eigen::MatrixXd H = A.transpose() * A;
   const double L = std::max(1e-12, H.eigenvalues().real().maxCoeff());
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
-  for (int it = 0; it < 2000; ++it) {
-    Eigen::VectorXd v = w - H * w / L;
-    // Euclidean projection onto {w >= 0, sum w = n}
-    std::vector<double> sorted(v.data(), v.data() + n);
-    std::sort(sorted.begin(), sorted.end(), std::greater<>());
-    double cum = 0, theta = 0;
-    for (int j = 0; j < n; ++j) {
-      cum += sorted[j];
-      const double t = (cum - n) / (j + 1);
-      if (sorted[j] - t > 0) theta = t;
+  const double mu_s = 0.5 * mu;
+  Eigen::VectorXd f(3 * n);
+  for (int i = 0; i < n; ++i) f.segment<3>(3 * i) = u[i];
+  for (int it = 0; it < 3000; ++it) {
+    f -= H * f / L;
+    for (int i = 0; i < n; ++i) {
+      // onto {x . u >= 1, |x_t| <= mu_s x . u}: the cone, then the cap x . u = 1
+      Vector3d x = f.segment<3>(3 * i);
+      double xn = x.dot(u[i]);
+      Vector3d xt = x - xn * u[i];
+      const double t = xt.norm();
+      if (t > mu_s * xn) {
+        if (mu_s * t <= -xn) {
+          xn = 0;
+          xt.setZero();
+        } else {
+          const double a = (xn + mu_s * t) / (1 + mu_s * mu_s);
+          xn = a;
+          xt *= mu_s * a / t;
+        }
+      }
+      if (xn < 1) {
+        const double tt = xt.norm();
+        if (tt > mu_s) xt *= mu_s / tt;
+        xn = 1;
+      }
+      f.segment<3>(3 * i) = xn * u[i] + xt;
     }
-    w = (v.array() - theta).cwiseMax(0.0);
   }
-  const double top = w.maxCoeff();
-  std::vector<double> out(n);
-  for (int i = 0; i < n; ++i) out[i] = top > 0 ? w[i] / top : 1.0;
+  std::vector<Vector3d> out(n);
+  for (int i = 0; i < n; ++i) out[i] = f.segment<3>(3 * i);
   return out;
 }
 
 PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp,
-                           const Vector3d& p_WCm) {
+                           const Vector3d& p_WCm, double mu) {
   if (grasp.joints.size() != hand.num_dofs()) {
     std::ostringstream s;
     s << "shake: grasp " << grasp.id << " has " << grasp.joints.size() << " joint values, but hand '"
@@ -225,8 +241,13 @@ PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp
     dirs.push_back(c.u_W);
     points.push_back(c.p_W);
   }
-  const std::vector<double> shares = BalancedSqueeze(dirs, points, p_WCm);
-  for (std::size_t i = 0; i < out.links.size(); ++i) out.links[i].share = shares[i];
+  const std::vector<Vector3d> forces = BalancedSqueeze(dirs, points, p_WCm, mu);
+  double top = 0;
+  for (std::size_t i = 0; i < out.links.size(); ++i) top = std::max(top, forces[i].dot(dirs[i]));
+  for (std::size_t i = 0; i < out.links.size(); ++i) {
+    out.links[i].f_W = forces[i];
+    out.links[i].share = forces[i].dot(dirs[i]) / top;
+  }
   out.X_WH = grasp.X_WH();
   out.X_WL = hand::LinkPoses(hand, out.X_WH, grasp.joints);
   return out;
@@ -315,10 +336,8 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
     const Isometry3d X = w.BodyPose(mover);
     Vector3d d_H;
     double angle;
-    Isometry3d T_dbg = Isometry3d::Identity();
     if (exact) {
       const Isometry3d T = X.inverse(Eigen::Isometry) * X_WM0;  // part frame in today's palm
-      T_dbg = T;
       d_H = R_HW * X_WM0.linear() * T.translation();
       angle = Eigen::AngleAxisd(T.linear()).angle();
     } else {
@@ -326,11 +345,6 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
       angle = Eigen::AngleAxisd(X_WM0.linear().transpose() * X.linear()).angle();
     }
     const double slip = d_H.norm();
-    if (std::getenv("SHAKE_DEBUG") && ph.name == "+x" && s % 4 == 0) {
-      std::fprintf(stderr, "s %ld slip %.5f ang %.4f d_H %.3f %.3f %.3f touching %zu |", s, d_H.norm(), Eigen::AngleAxisd(T_dbg.linear()).angle(), d_H.x(), d_H.y(), d_H.z(), w.TouchingPairs(0.5e-3).size());
-      for (int j = 0; j < 6 && j < 40; ++j) std::fprintf(stderr, " %.3f", w.JointPosition(j, 3));
-      std::fprintf(stderr, "\n");
-    }
     const bool finite = std::isfinite(slip) && std::isfinite(angle);
     ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
     ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);
@@ -468,7 +482,7 @@ ShakePart ShakePartFromMesh(const sim::TriangleMesh& mesh_P, const Isometry3d& X
 ShakeReport ShakeTestReport(const hand::HandModel& hand, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params) {
   CheckParams(params);
-  const PreparedGrasp g = PrepareGrasp(hand, grasp, part.p_WCm);
+  const PreparedGrasp g = PrepareGrasp(hand, grasp, part.p_WCm, params.mu);
   const PreparedPart prepared = PreparePart(part, params.mode);
   return ShakePrepared(hand, g, prepared, params);
 }
@@ -490,7 +504,7 @@ std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
   CheckParams(params);
   std::vector<PreparedGrasp> prepared;
   prepared.reserve(grasps.size());
-  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hand, g, part.p_WCm));
+  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hand, g, part.p_WCm, params.mu));
   std::vector<ShakeReport> reports(grasps.size());
   if (grasps.empty()) return reports;
   const PreparedPart p = PreparePart(part, params.mode);  // one collision mesh for all

@@ -54,7 +54,9 @@ struct ShakeParams {
   double max_finger_force_n = 30; ///< hull mode: squeeze of each contact link's spring
   double mu = 0.5;                ///< Coulomb friction between hand and part
   double timestep_s = 1.0 / 240;  ///< fixed step
-  int solver_iterations = 20;     ///< constraint solver iterations per step
+  /// Constraint solver iterations per step (the palm-finger chains with contacts need ~40:
+  /// at 20 a squeezed ball creeps round in a fingertip grasp by degrees per 0.1 s).
+  int solver_iterations = 40;
   double settle_s = 0.1;          ///< zero-gravity squeeze before each direction
   double ramp_s = 0.05;           ///< gravity ramps linearly from 0 over this time
   double squeeze_depth_m = 0.005; ///< spring rest point inside the part along the push direction
@@ -75,8 +77,9 @@ struct ShakeParams {
   double dip_torque_nm = 0.3;
   double other_torque_nm = 1.0;
   /// Each finger bone weighs at most this fraction of the part (the palm carries the rest, so
-  /// the hand as a whole has the part's mass).
-  double bone_mass_fraction = 0.01;
+  /// the hand as a whole has the part's mass; lighter bones make Bullet's iterative solver
+  /// converge worse on the palm-bone chains). At most 0.1.
+  double bone_mass_fraction = 0.05;
 };
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm

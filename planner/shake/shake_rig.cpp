@@ -140,14 +140,14 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   const double palm_mass = part.mass - bones;
 
   // squeeze forces of the contact links (N, W)
-  double share_sum = 0;
-  for (const ContactLink& c : grasp.links) share_sum += c.share;
+  double normal_sum = 0;
+  for (const ContactLink& c : grasp.links) normal_sum += c.f_W.dot(c.u_W);
   const double load = p.gravity + p.amplitude;
   rig.squeeze_n = std::max(p.min_grip_force_n,
                            p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
   std::vector<Vector3d> force(grasp.links.size());
   for (std::size_t i = 0; i < grasp.links.size(); ++i)
-    force[i] = rig.squeeze_n * grasp.links[i].share / share_sum * grasp.links[i].u_W;
+    force[i] = rig.squeeze_n / normal_sum * grasp.links[i].f_W;
 
   // joints: a drive per DOF holding the grasped angle and pressing with the squeeze torque
   std::vector<sim::JointParams> joint(n);

@@ -25,11 +25,13 @@ struct PreparedPart {
 };
 
 /// A link of the grasp that has contacts: its push direction (mean inward normal, unit), the
-/// mean contact point, and its share of the squeeze (largest 1).
+/// mean contact point, its balanced squeeze force (relative units, normal component >= 1, inside
+/// the friction cone) and its normal share of the squeeze (largest 1).
 struct ContactLink {
   int link = 0;
   Eigen::Vector3d u_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
   double share = 1;
 };
 
