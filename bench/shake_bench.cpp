@@ -10,11 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hand/hand_model.h"
 #include "planner/plan.h"
 #include "planner/shake/shake.h"
+#include "sim/mass_properties.h"
+#include "tests/planner/shake/concave_parts.h"
 #include "tests/planner/test_meshes.h"
 
 namespace {
@@ -107,7 +111,79 @@ class TableReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+struct StudyCase {
+  const char* name;
+  graspsim::sim::TriangleMesh mesh;
+  const char* grip;
+  Eigen::Vector3d point_W;
+  std::optional<Eigen::Vector3d> direction_W;
+  double mass;
+};
+
+int Agreement(int top, int rejected) {
+  namespace t = graspsim::planner::testing;
+  const std::vector<StudyCase> cases = {
+      {"ball r 40 mm", t::Sphere(0.04, 48, 24), "Spherical Grip", {0.004, 0.003, 0.2}, {}, 0.2},
+      {"mug handle", t::Mug(), "Cylindrical Power Grip", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
+      {"mug handle (fist)", t::Mug(), "Closed Hand", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
+      {"L-bracket corner", t::LBracket(), "Spherical Grip", {0, 0.03, 0.03}, Eigen::Vector3d(0, -1, -1), 0.2},
+      {"T handle", t::THandle(), "Cylindrical Power Grip", {0.02, 0, 0.13}, {}, 0.2},
+  };
+  std::printf("%-20s %-6s %5s %5s %6s %6s %9s %9s\n", "part", "mode", "FC", "nonFC", "FC+p",
+              "nFC+p", "agree", "max off");
+  for (const StudyCase& c : cases) {
+    graspsim::planner::PlanRequest r;
+    r.part_mesh_O = c.mesh;
+    r.grip = c.grip;
+    r.approach.point_W = c.point_W;
+    r.approach.direction_W = c.direction_W;
+    r.settings.grasps = 200;
+    r.settings.threads = 2;
+    r.mass = c.mass;
+    const graspsim::sim::MassProperties mp = graspsim::sim::ComputeMassProperties(c.mesh, true);
+    r.p_OCm = mp.center_of_mass;
+    r.quality.torque_origin = mp.center_of_mass;
+    double r_max = 0;
+    for (const Eigen::Vector3d& v : c.mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
+    r.quality.torque_scale = r_max;
+    const graspsim::planner::PlanResult plan = graspsim::planner::Plan(r, Hand());
+    std::vector<GraspResult> chosen;
+    int fc = 0, non = 0;
+    for (const GraspResult& g : plan.grasps) {
+      if (g.usable() && fc < top) {
+        chosen.push_back(g);
+        ++fc;
+      } else if (!g.force_closure && g.contacts.size() >= 3 && non < rejected) {
+        chosen.push_back(g);
+        ++non;
+      }
+    }
+    const ShakePart part = graspsim::planner::ShakePartFromMesh(r.part_mesh_O, r.X_WO, r.mass, r.p_OCm, 1000);
+    for (int hull : {0, 1}) {
+      ShakeParams p;
+      p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
+      if (hull) p.timestep_s = 1.0 / 480;
+      const auto reports = graspsim::planner::ShakeGrasps(Hand(), chosen, part, p, 2);
+      int fc_pass = 0, non_pass = 0;
+      double offset = 0;
+      for (std::size_t i = 0; i < chosen.size(); ++i) {
+        const bool pass = reports[i].outcome.passed;
+        (chosen[i].force_closure ? fc_pass : non_pass) += pass;
+        offset = std::max(offset, reports[i].outcome.max_contact_offset_m);
+      }
+      const int agree = fc_pass + (non - non_pass);
+      std::printf("%-20s %-6s %5d %5d %6d %6d %8.0f%% %7.2fmm\n", c.name, hull ? "hull" : "exact",
+                  fc, non, fc_pass, non_pass,
+                  chosen.empty() ? 0.0 : 100.0 * agree / chosen.size(), 1e3 * offset);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--agreement") return Agreement(50, 20);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   TableReporter reporter;

@@ -670,7 +670,8 @@ QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<
 ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"enabled", "top", "duration_s", "oscillation_s", "gravity_m_s2",
                            "amplitude_m_s2", "frequency_hz", "slip_mm", "slip_deg",
-                           "max_finger_force_n", "timestep_s"});
+                           "max_finger_force_n", "timestep_s", "collision", "solver_iterations",
+                           "grip_safety"});
   ShakeSpec k;
   if (auto x = s.Get("enabled")) k.enabled = Bool(ctx, *x);
   if (auto x = s.Get("top")) k.top = PositiveInt(ctx, *x);
@@ -696,6 +697,14 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   if (auto x = s.Get("max_finger_force_n")) k.params.max_finger_force_n = Positive(ctx, *x, " of newtons");
   if (auto x = s.Get("timestep_s")) {
     k.params.timestep_s = NumberIn(ctx, *x, 0, 0.1, true, false, "a time step in seconds in (0, 0.1]");
+  }
+  if (auto x = s.Get("collision")) {
+    k.params.mode = Choice<ShakeMode>(
+        ctx, *x, {{"exact", ShakeMode::kExactMesh}, {"hull", ShakeMode::kConvexHull}});
+  }
+  if (auto x = s.Get("solver_iterations")) k.params.solver_iterations = PositiveInt(ctx, *x, 1000);
+  if (auto x = s.Get("grip_safety")) {
+    k.params.grip_safety = NumberIn(ctx, *x, 1, 20, false, false, "a factor in [1, 20]");
   }
   return k;
 }

@@ -121,7 +121,8 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
       "planner: {seed: 18446744073709551615, time_s: 2.5, threads: 3, rank_by: volume,",
       "          max_samples: 50, contact_tolerance_mm: 0.2, reference: yes}",
       "quality: {mu: 0.7, edges: 12, torque_scale: half_bbox, torque_origin: [0, 0, 0.1]}",
-      "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40}",
+      "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40,",
+      "        collision: hull, solver_iterations: 60, grip_safety: 2}",
       "color: {method: psd, red_mm: 10, blue_mm: 30, cone_deg: 20}",
       "render: {size: [640, 480], view: top, camera: {eye: [1, 0, 1], target: [0, 0, 0]}}",
       "output: {dir: out/demo, top: 4, png: false}",
@@ -157,6 +158,9 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_TRUE(s.shake.enabled);
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
   EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
+  EXPECT_EQ(s.shake.params.mode, ShakeMode::kConvexHull);
+  EXPECT_EQ(s.shake.params.solver_iterations, 60);
+  EXPECT_DOUBLE_EQ(s.shake.params.grip_safety, 2.0);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kPointwiseShortestDistance);
   EXPECT_DOUBLE_EQ(s.color.red, 0.01);
   EXPECT_NEAR(s.color.params.cone_half_angle, 20 * kPi / 180, 1e-12);
@@ -398,6 +402,8 @@ TEST(SceneErrors, WrongTypeNamesTheKeyTheLineAndTheValue) {
             "item)");
   EXPECT_EQ(ErrorOf(Lines({kPart, "shake: {enabled: maybe}"})),
             "t.yaml:2: shake.enabled: expected true or false (was \"maybe\")");
+  EXPECT_EQ(ErrorOf(Lines({kPart, "shake: {grip_safety: 0.5}"})),
+            "t.yaml:2: shake.grip_safety: expected a factor in [1, 20] (was \"0.5\")");
   EXPECT_EQ(ErrorOf(Lines({kPart, "planner: 5"})),
             "t.yaml:2: planner: expected a mapping with keys seed, time_s, grasps, threads, "
             "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm or "

@@ -1,0 +1,84 @@
+// The shake test on generated concave parts planned with the human hand: the exact mode collides
+// with the part's own triangles, so every planned contact lies on the surface the fingers touch,
+// where the convex hull of the reference mode swallows the contacts of a mug's handle, an
+// L-bracket's inner corner and a T handle's underside by millimetres.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "hand/hand_model.h"
+#include "planner/plan.h"
+#include "planner/shake/shake.h"
+#include "sim/mass_properties.h"
+#include "tests/planner/shake/concave_parts.h"
+
+namespace graspsim::planner {
+namespace {
+
+struct ConcaveCase {
+  const char* name;
+  sim::TriangleMesh mesh;
+  const char* grip;
+  Eigen::Vector3d point_W;
+  std::optional<Eigen::Vector3d> direction_W;
+  double mass;
+};
+
+std::vector<ConcaveCase> Cases() {
+  return {
+      {"mug through its handle", testing::Mug(), "Cylindrical Power Grip", {0.08, 0, 0.05},
+       Eigen::Vector3d(-1, 0, 0), 0.3},
+      {"L-bracket at its inner corner", testing::LBracket(), "Spherical Grip", {0, 0.03, 0.03},
+       Eigen::Vector3d(0, -1, -1), 0.2},
+      {"T handle", testing::THandle(), "Cylindrical Power Grip", {0.02, 0, 0.13}, std::nullopt,
+       0.2},
+  };
+}
+
+PlanRequest RequestFor(const ConcaveCase& c) {
+  PlanRequest r;
+  r.part_mesh_O = c.mesh;
+  r.grip = c.grip;
+  r.approach.point_W = c.point_W;
+  r.approach.direction_W = c.direction_W;
+  r.settings.grasps = 40;
+  r.settings.threads = 2;
+  r.mass = c.mass;
+  const sim::MassProperties mp = sim::ComputeMassProperties(c.mesh, true);
+  r.p_OCm = mp.center_of_mass;
+  r.quality.torque_origin = mp.center_of_mass;
+  double r_max = 0;
+  for (const Eigen::Vector3d& v : c.mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
+  r.quality.torque_scale = r_max;
+  return r;
+}
+
+TEST(ShakeConcaveParts, ExactMeshKeepsEveryPlannedContactOnTheSurfaceWhereTheHullSwallowsThem) {
+  const hand::HandModel hand = hand::BuiltInHand("human");
+  for (const ConcaveCase& c : Cases()) {
+    const PlanRequest r = RequestFor(c);
+    const PlanResult plan = Plan(r, hand);
+    std::vector<GraspResult> best;
+    for (const GraspResult& g : plan.grasps)
+      if (g.usable() && best.size() < 3) best.push_back(g);
+    ASSERT_FALSE(best.empty()) << c.name << ": no usable grasp";
+    const ShakePart part = ShakePartFromMesh(r.part_mesh_O, r.X_WO, r.mass, r.p_OCm, 1000);
+    ShakeParams exact;
+    exact.oscillation_s = 0.2;  // the offset is measured once per grasp, before any step
+    exact.duration_s = 0.1;
+    ShakeParams hull = exact;
+    hull.mode = ShakeMode::kConvexHull;
+    double hull_offset = 0;
+    for (const ShakeReport& rep : ShakeGrasps(hand, best, part, exact, 2)) {
+      EXPECT_EQ(rep.outcome.collision_shape, "exact mesh");
+      EXPECT_LT(rep.outcome.max_contact_offset_m, 0.5e-3) << c.name;
+    }
+    for (const ShakeReport& rep : ShakeGrasps(hand, best, part, hull, 2))
+      hull_offset = std::max(hull_offset, rep.outcome.max_contact_offset_m);
+    EXPECT_GT(hull_offset, 1e-3) << c.name << ": the hull holds these contacts inside it";
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::planner
