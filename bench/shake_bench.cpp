@@ -17,7 +17,6 @@
 #include "hand/hand_model.h"
 #include "planner/plan.h"
 #include "planner/shake/shake.h"
-#include "sim/mass_properties.h"
 #include "tests/planner/shake/concave_parts.h"
 #include "tests/planner/test_meshes.h"
 
@@ -132,20 +131,8 @@ int Agreement(int top, int rejected) {
   std::printf("%-20s %-6s %5s %5s %6s %6s %9s %9s\n", "part", "mode", "FC", "nonFC", "FC+p",
               "nFC+p", "agree", "max off");
   for (const StudyCase& c : cases) {
-    graspsim::planner::PlanRequest r;
-    r.part_mesh_O = c.mesh;
-    r.grip = c.grip;
-    r.approach.point_W = c.point_W;
-    r.approach.direction_W = c.direction_W;
-    r.settings.grasps = 200;
-    r.settings.threads = 2;
-    r.mass = c.mass;
-    const graspsim::sim::MassProperties mp = graspsim::sim::ComputeMassProperties(c.mesh, true);
-    r.p_OCm = mp.center_of_mass;
-    r.quality.torque_origin = mp.center_of_mass;
-    double r_max = 0;
-    for (const Eigen::Vector3d& v : c.mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
-    r.quality.torque_scale = r_max;
+    const graspsim::planner::PlanRequest r =
+        t::ConcaveRequest(c.mesh, c.grip, c.point_W, c.direction_W, c.mass, 200);
     const graspsim::planner::PlanResult plan = graspsim::planner::Plan(r, Hand());
     std::vector<GraspResult> chosen;
     int fc = 0, non = 0;

@@ -4,6 +4,11 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <optional>
+
+#include "planner/plan_request.h"
+#include "sim/mass_properties.h"
 #include "sim/triangle_mesh.h"
 #include "tests/planner/test_meshes.h"
 
@@ -120,6 +125,29 @@ inline sim::TriangleMesh THandle() {
   const Eigen::Matrix3d Ry = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Append(m, Moved(Cylinder(0.014, 0.12, 40, 6), Pose(Eigen::Vector3d(-0.06, 0, 0.1), Ry)));
   return m;
+}
+
+/// A plan request for the human hand on `mesh` (part frame = world): the grip, the picked point
+/// and an optional explicit approach direction, `samples` samples on 2 threads, the mass, the
+/// solid's centre of mass as torque origin and r_max as torque scale.
+inline PlanRequest ConcaveRequest(const sim::TriangleMesh& mesh, const std::string& grip,
+                                  const Eigen::Vector3d& point_W,
+                                  const std::optional<Eigen::Vector3d>& direction_W, double mass,
+                                  int samples) {
+  PlanRequest r;
+  r.part_mesh_O = mesh;
+  r.grip = grip;
+  r.approach.point_W = point_W;
+  r.approach.direction_W = direction_W;
+  r.settings.grasps = samples;
+  r.settings.threads = 2;
+  r.mass = mass;
+  r.p_OCm = sim::ComputeMassProperties(mesh, true).center_of_mass;
+  r.quality.torque_origin = r.p_OCm;
+  double r_max = 0;
+  for (const Eigen::Vector3d& v : mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
+  r.quality.torque_scale = r_max;
+  return r;
 }
 
 }  // namespace graspsim::planner::testing

@@ -10,7 +10,6 @@
 #include "hand/hand_model.h"
 #include "planner/plan.h"
 #include "planner/shake/shake.h"
-#include "sim/mass_properties.h"
 #include "tests/planner/shake/concave_parts.h"
 
 namespace graspsim::planner {
@@ -37,21 +36,7 @@ std::vector<ConcaveCase> Cases() {
 }
 
 PlanRequest RequestFor(const ConcaveCase& c) {
-  PlanRequest r;
-  r.part_mesh_O = c.mesh;
-  r.grip = c.grip;
-  r.approach.point_W = c.point_W;
-  r.approach.direction_W = c.direction_W;
-  r.settings.grasps = 40;
-  r.settings.threads = 2;
-  r.mass = c.mass;
-  const sim::MassProperties mp = sim::ComputeMassProperties(c.mesh, true);
-  r.p_OCm = mp.center_of_mass;
-  r.quality.torque_origin = mp.center_of_mass;
-  double r_max = 0;
-  for (const Eigen::Vector3d& v : c.mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
-  r.quality.torque_scale = r_max;
-  return r;
+  return testing::ConcaveRequest(c.mesh, c.grip, c.point_W, c.direction_W, c.mass, 40);
 }
 
 TEST(ShakeConcaveParts, ExactMeshKeepsEveryPlannedContactOnTheSurfaceWhereTheHullSwallowsThem) {
