@@ -128,7 +128,7 @@ TEST(SceneHand, FollowsTheScenesSideAndSize) {
 
 TEST(PlanScene, ShakesTheBestGraspsWhenTheSceneAsks) {
   planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
-  scene.planner.grasps = 12;
+  scene.planner.grasps = 40;  // the seated Spherical Grip is force closure at about 1 roll in 4
   scene.shake.enabled = true;
   scene.shake.top = 2;
   scene.shake.params.duration_s = 0.05;
