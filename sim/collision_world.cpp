@@ -14,6 +14,7 @@
 #include "sim/bullet_convert.h"
 #include "sim/collision_mesh_impl.h"
 #include "sim/error.h"
+#include "sim/pose_check.h"
 #include "sim/mesh_geometry.h"
 #include "sim/primitive_distance.h"
 
@@ -39,18 +40,6 @@ constexpr double kBvhUnitsPerMetre = 1000.0;
 static_assert(sizeof(Vector3d) == 3 * sizeof(double), "Bullet reads the vertices in place");
 static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(int), "Bullet reads the indices in place");
 
-// throws unless X is a finite rigid transform (checked where poses enter, not per query)
-void CheckPose(const Isometry3d& X, const char* what) {
-  const bool finite = X.matrix().allFinite();
-  const double orthonormality =
-      finite ? (X.linear().transpose() * X.linear() - Matrix3d::Identity()).norm() : kInf;
-  if (!finite || orthonormality > 1e-6 || X.linear().determinant() < 0) {
-    std::ostringstream s;
-    s << what << " should be a finite rotation and translation (was a matrix with rotation error "
-      << orthonormality << ")";
-    throw InputError(s.str());
-  }
-}
 
 void CheckFinite(const Isometry3d& X, const char* what) {
   if (!X.matrix().allFinite()) {

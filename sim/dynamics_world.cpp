@@ -12,6 +12,7 @@
 #include "sim/bullet_convert.h"
 #include "sim/collision_mesh_impl.h"
 #include "sim/error.h"
+#include "sim/pose_check.h"
 #include "sim/primitive_distance.h"
 
 namespace graspsim::sim {
@@ -21,17 +22,6 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-void CheckRigid(const Isometry3d& X, const char* what) {
-  const bool finite = X.matrix().allFinite();
-  const double error =
-      finite ? (X.linear().transpose() * X.linear() - Matrix3d::Identity()).norm() : INFINITY;
-  if (!finite || error > 1e-6 || X.linear().determinant() < 0) {
-    std::ostringstream s;
-    s << what << " should be a finite rotation and translation (was a matrix with rotation error "
-      << error << ")";
-    throw InputError(s.str());
-  }
-}
 
 // A face plane of a hull in the body frame: n . p = offset, n outward unit.
 struct Plane {
@@ -173,7 +163,7 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     s << "body friction should be a number >= 0 (was " << p.friction << ")";
     throw InputError(s.str());
   }
-  CheckRigid(p.X_WB, "body pose X_WB");
+  CheckPose(p.X_WB, "body pose X_WB");
   Impl::Body b;
   if (!p.hull_B.empty()) {
     if (p.hull_B.size() < 4) {
@@ -200,7 +190,7 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     if (p.shapes.empty()) throw InputError("body should have a shape or a hull (had neither)");
     auto compound = std::make_unique<btCompoundShape>();
     for (const BodyShape& s : p.shapes) {
-      CheckRigid(s.X_BS, "body shape pose X_BS");
+      CheckPose(s.X_BS, "body shape pose X_BS");
       b.children.push_back(MakeBulletShape(s.shape));
       compound->addChildShape(ToBt(s.X_BS), b.children.back().get());
     }
@@ -212,7 +202,7 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
 int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
                                  const Isometry3d& X_WM, double friction, int group, int mask) {
   if (!mesh) throw InputError("static mesh should not be null (was null)");
-  CheckRigid(X_WM, "static mesh pose X_WM");
+  CheckPose(X_WM, "static mesh pose X_WM");
   Impl::Body b;
   // the mesh's BVH in metres, shared read-only by every world (Bullet's API takes a mutable
   // shape but only reads a static mesh shape); it has no margin: the surface is the triangles
@@ -226,7 +216,7 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
   const Impl::Body& child = impl_->at(p.child, "joint child");
   if (p.parent != -1) impl_->at(p.parent, "joint parent");
   if (p.parent == p.child) throw InputError("joint parent and child should differ (were equal)");
-  CheckRigid(p.X_WJ, "joint frame X_WJ");
+  CheckPose(p.X_WJ, "joint frame X_WJ");
   const btTransform X_WJ = ToBt(p.X_WJ);
   btRigidBody& b = *child.body;
   const btTransform in_child = b.getCenterOfMassTransform().inverse() * X_WJ;
