@@ -71,6 +71,20 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   std::vector<GraspResult> grasps = {SomeGrasp(0), SomeGrasp(1)};
   grasps[1].rejection = "collides with obstacle wall at path pose 7";
   grasps[1].shake = ShakeOutcome{true, 0.002, 0.01, std::nullopt};
+  ShakeOutcome fell;
+  fell.slip_m = 0.011;
+  fell.slip_angle_rad = 0.05;
+  fell.time_to_fall_s = 1.31;
+  fell.verdict = "slipped under gravity along palm -y at 1.310 s";
+  fell.failed_phase = "-y";
+  fell.slip_direction_H = Eigen::Vector3d(0, -1, 0);
+  fell.contacts_planned = 4;
+  fell.contacts_touching_at_end = 2;
+  fell.max_contact_offset_m = 2e-5;
+  fell.collision_shape = "exact mesh";
+  fell.squeeze_n = 8.25;
+  fell.worst_time_s = 1.31;
+  grasps[0].shake = fell;
   grasps[1].volume_computed = false;
   const std::string text = GraspsJson(SomeRun(), Summarize(grasps), grasps);
   const std::vector<GraspResult> back = ParseGraspsJson(text, "grasps.json");
@@ -108,6 +122,20 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   }
   EXPECT_TRUE(back[1].shake->passed);
   EXPECT_EQ(back[1].shake->slip_m, 0.002);
+  // the verdict and its reason come back as written
+  const ShakeOutcome& f = *back[0].shake;
+  EXPECT_FALSE(f.passed);
+  EXPECT_EQ(f.time_to_fall_s, 1.31);
+  EXPECT_EQ(f.verdict, "slipped under gravity along palm -y at 1.310 s");
+  EXPECT_EQ(f.failed_phase, "-y");
+  EXPECT_FALSE(f.while_squeezing);
+  EXPECT_EQ(f.slip_direction_H, Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(f.contacts_planned, 4);
+  EXPECT_EQ(f.contacts_touching_at_end, 2);
+  EXPECT_EQ(f.max_contact_offset_m, 2e-5);
+  EXPECT_EQ(f.collision_shape, "exact mesh");
+  EXPECT_EQ(f.squeeze_n, 8.25);
+  EXPECT_EQ(f.worst_time_s, 1.31);
 }
 
 TEST(GraspsJson, ReScoringAGraspFromTheFileGivesTheSameEpsilon) {
