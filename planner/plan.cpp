@@ -6,6 +6,8 @@
 #include <string>
 
 #include "hand/kinematics.h"
+#include "planner/diagnosis.h"
+#include "planner/grouping.h"
 #include "planner/parallel.h"
 #include "planner/plan_stages.h"
 #include "planner/quality/quality.h"
@@ -33,10 +35,10 @@ double BoundingRadius(const sim::ConvexShape& shape) {
 }  // namespace
 
 PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
-    : request(r), hand(h), grip(h.GetGrip(r.grip)) {
+    : request(r), hand(h), grip(h.GetGrip(r.grip)), surface(r.part_mesh_P) {
   PlanModel& m = *this;
   const PlanSettings& s = request.settings;
-  if (r.part_mesh_O.empty()) throw InputError("plan: the part mesh has no triangles");
+  if (r.part_mesh_P.empty()) throw InputError("plan: the part mesh has no triangles");
   if (!(s.contact_tolerance > 0) || !(s.step > s.contact_tolerance) || !(s.standoff >= 0))
     throw InputError("plan: expected contact_tolerance > 0, step > contact_tolerance and "
                      "standoff >= 0 (were " + std::to_string(s.contact_tolerance) + ", " +
@@ -44,12 +46,12 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
   ValidateQualityParams(r.quality);
   m.tol = s.contact_tolerance;
   m.near = std::max(4 * s.step, 0.02);
-  m.part = sim::CollisionMesh::Build(r.part_mesh_O);
-  m.part_normals = sim::TriangleNormals(r.part_mesh_O);
-  m.part_around = VertexTriangles(r.part_mesh_O);
+  m.part = sim::CollisionMesh::Build(r.part_mesh_P);
+  m.part_normals = sim::TriangleNormals(r.part_mesh_P);
+  m.part_around = VertexTriangles(r.part_mesh_P);
   for (const PlanObstacle& o : r.obstacles) m.obstacles.push_back(sim::CollisionMesh::Build(o.mesh_B));
-  m.line = ResolveApproach(r.approach, r.part_mesh_O, r.X_WO);
-  m.X_HG = m.grip.X_PG;
+  m.line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
+  m.X_HG = m.grip.X_HG;
 
   // the hand's shapes, and bounds on how far a joint moves the points distal to it
   const auto& links = h.links();
@@ -70,12 +72,16 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
     if (l == 0) break;
     const int d = links[l].parent_dof;
     const int p = dofs[d].parent_link;
-    reach[p] = std::max(reach[p], dofs[d].X_PJ.translation().norm() + reach[l]);
+    reach[p] = std::max(reach[p], dofs[d].X_LJ.translation().norm() + reach[l]);
     m.descendants[p].insert(m.descendants[p].end(), m.descendants[l].begin(), m.descendants[l].end());
   }
   m.lever.resize(dofs.size());
   for (int d = 0; d < h.num_dofs(); ++d) m.lever[d] = reach[dofs[d].child_link];
   for (const std::string& f : m.grip.finger_order) m.finger_dofs.push_back(hand::FingerDofs(h, f));
+  m.seat = PrepareSeat(m);
+  m.p_WCm = r.X_WP * r.p_PCm;
+  m.task_loads.gravity_W = GravityAlongPath(r.X_WP, r.assembly_path, r.gravity_W);
+  m.task_loads.wrenches = r.task_wrenches;
 
   // start: the GCP `standoff` before the snapped point, or farther if the open hand would then
   // reach past the plane through the part's highest point against the approach (the forward
@@ -87,10 +93,10 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
     const Vector3d p_GS = m.X_HG.inverse() * (X_HL[hs.link] * hs.X_LS).translation();
     forward = std::max(forward, p_GS.dot(a_G) + BoundingRadius(*hs.shape));
   }
-  const double height = PartHeightAgainst(r.part_mesh_O, r.X_WO, m.line.p_W, m.line.d_W);
+  const double height = PartHeightAgainst(r.part_mesh_P, r.X_WP, m.line.p_W, m.line.d_W);
   m.start = std::max(s.standoff, height + forward + kStartClearance);
   const Vector3d gcp0 = m.line.p_W - m.start * m.line.d_W;
-  const std::optional<double> hit = RayCast(r.part_mesh_O, r.X_WO, gcp0, m.line.d_W);
+  const std::optional<double> hit = RayCast(r.part_mesh_P, r.X_WP, gcp0, m.line.d_W);
   m.goal = hit ? *hit : m.start;
   m.all_shapes.resize(m.shapes.size());
   for (std::size_t i = 0; i < m.all_shapes.size(); ++i) m.all_shapes[i] = static_cast<int>(i);
@@ -121,7 +127,7 @@ Eigen::Isometry3d Planner::StartPalmPose(double roll) const {
 
 Planner::Worker Planner::MakeWorker() const {
   auto w = std::make_unique<Worker::Impl>(impl_->request.settings.query_mode);
-  w->world.AddMesh(impl_->part, impl_->request.X_WO);
+  w->world.AddMesh(impl_->part, impl_->request.X_WP);
   for (std::size_t i = 0; i < impl_->obstacles.size(); ++i)
     w->world.AddMesh(impl_->obstacles[i], impl_->request.obstacles[i].X_WB);
   return Worker(std::move(w));
@@ -149,6 +155,7 @@ void Score(const PlanRequest& req, GraspResult& g) {
   } else {
     QualityParams params = req.quality;
     params.need_volume = req.settings.compute_volume || req.settings.rank_by == RankBy::kVolume;
+    params.exact_nonclosure_epsilon = req.settings.exact_rejected_epsilon;
     quality = EvaluateGrasp(g.contacts, params);
     g.volume_computed = params.need_volume;
   }
@@ -192,11 +199,14 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
                                  " at the start of the approach";
     return g;
   }
-  // 2. approach, 3. close, 4. contacts and quality, 5. obstacles
-  const double t = ApproachHand(m, query, X_WL0, req.settings.step);
+  // 2. approach (power grips: on until the palm touches), 3. close, 4. contacts and quality,
+  // 5. obstacles, 6. human-likeness
+  double t = ApproachHand(m, query, X_WL0, req.settings.step);
+  VectorXd q_start = m.grip.q_open;
+  if (m.seat.enabled) t = SeatPalm(m, query, X_WH0, t, req.settings.step, q_start);
   Isometry3d X_WH = X_WH0;
   X_WH.translation() += t * m.line.d_W;
-  const VectorXd q = CloseFingers(m, query, X_WH, m.grip.q_open, req.settings.step);
+  const VectorXd q = CloseFingers(m, query, X_WH, q_start, req.settings.step);
   finish(X_WH, q, t);
   const std::vector<Isometry3d> X_WL = hand::LinkPoses(m.hand, X_WH, q);
   const double contact_distance = 2 * m.tol;
@@ -204,8 +214,83 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   Score(req, g);
   if (std::optional<std::string> why = ObstacleRejection(m, query, X_WL, contact_distance))
     g.rejection = *why;
+  if (g.usable()) ScoreUsableGrasp(m, world, X_WL, g);
   return g;
 }
+
+namespace {
+
+// Samples in rounds of diagnose_after (500 when 0): round 0 draws rolls uniformly; each later
+// round spends kNearShare of its samples near the rolls of the usable grasps found so far
+// (DrawSampleNear), so a result depends only on the finished rounds, never on the thread count.
+// Stops after round 0 with a diagnosis when each of its samples was rejected for one reason.
+constexpr double kNearShare = 0.75;
+constexpr double kNearSpread = 0.1;  // rad
+
+std::vector<GraspResult> SampleInRounds(const Planner& planner, const PlanRequest& request,
+                                        const PlanProgress& progress,
+                                        const std::function<double()>& elapsed,
+                                        std::string* diagnosis) {
+  const PlanSettings& s = request.settings;
+  const int total = s.grasps ? *s.grasps : s.max_samples;
+  const int round = s.diagnose_after > 0 ? s.diagnose_after : 500;
+  const double share = s.sample_near_good_rolls ? kNearShare : 0.0;
+  std::vector<GraspResult> all;
+  std::vector<double> good_rolls;
+  const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
+  while (static_cast<int>(all.size()) < total) {
+    const int offset = static_cast<int>(all.size());
+    MapSettings map;
+    map.max_count = std::min(round, total - offset);
+    if (s.time_s) {
+      map.time_budget_s = *s.time_s - elapsed();
+      if (*map.time_budget_s <= 0) break;
+    }
+    map.threads = s.threads;
+    if (progress) map.progress = [&](int done, double) { progress(offset + done, elapsed()); };
+    const std::function<GraspResult(Planner::Worker&, int)> run = [&](Planner::Worker& w, int i) {
+      const int index = offset + i;
+      return planner.RunSampleWithRoll(
+          w, index, DrawSampleNear(s.seed, index, good_rolls, share, kNearSpread).roll);
+    };
+    std::vector<GraspResult> batch = DeterministicMap(map, make, run);
+    const bool full = static_cast<int>(batch.size()) == map.max_count;
+    for (GraspResult& g : batch) {
+      if (g.usable()) good_rolls.push_back(g.roll);
+      all.push_back(std::move(g));
+    }
+    if (offset == 0 && s.diagnose_after > 0 && static_cast<int>(all.size()) == s.diagnose_after) {
+      if (std::optional<std::string> d = DiagnoseRejections(all, request.grip)) {
+        *diagnosis = *d;
+        break;
+      }
+    }
+    if (!full) break;  // out of time
+  }
+  return all;
+}
+
+// the task quality of the leaders of the first task_quality_groups groups, on the plan's threads
+void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ranked) {
+  const PlanSettings& s = request.settings;
+  const std::vector<int> leaders = GroupLeaders(ranked, s.task_quality_groups);
+  if (leaders.empty()) return;
+  TaskLoads loads;
+  loads.gravity_W = GravityAlongPath(request.X_WP, request.assembly_path, request.gravity_W);
+  loads.wrenches = request.task_wrenches;
+  const Vector3d p_WCm = request.X_WP * request.p_PCm;
+  MapSettings map;
+  map.max_count = static_cast<int>(leaders.size());
+  map.threads = s.threads;
+  const std::function<int()> make = [] { return 0; };
+  const std::function<TaskQuality(int&, int)> run = [&](int&, int i) {
+    return EvaluateTaskQuality(ranked[leaders[i]].contacts, request.quality, p_WCm, loads);
+  };
+  const std::vector<TaskQuality> task = DeterministicMap(map, make, run);
+  for (std::size_t i = 0; i < leaders.size(); ++i) ranked[leaders[i]].task = task[i];
+}
+
+}  // namespace
 
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
                 const PlanProgress& progress) {
@@ -219,23 +304,25 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
   if (s.threads < 1)
     throw InputError("plan: threads must be >= 1 (was " + std::to_string(s.threads) + ")");
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const Planner planner(request, hand);
-
-  MapSettings map;
-  map.max_count = s.grasps ? *s.grasps : s.max_samples;
-  map.time_budget_s = s.time_s;
-  map.threads = s.threads;
-  map.progress = progress;
-  const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
-  const std::function<GraspResult(Planner::Worker&, int)> run =
-      [&](Planner::Worker& w, int i) { return planner.RunSample(w, i); };
   PlanResult result;
-  result.grasps = DeterministicMap(map, make, run);
   result.approach = planner.approach();
+  if (std::optional<std::string> d = DiagnoseRequest(request, hand, planner.approach())) {
+    result.summary.diagnosis = *d;
+    result.summary.seconds = elapsed();
+    return result;
+  }
+  std::string diagnosis;
+  result.grasps = SampleInRounds(planner, request, progress, elapsed, &diagnosis);
   RankGrasps(result.grasps, s.rank_by);
+  GroupGrasps(result.grasps, hand.size().length_m, s.group_distance);
+  if (s.rank_by != RankBy::kTask) ScoreTaskOfLeaders(request, result.grasps);
   result.summary = Summarize(result.grasps);
-  result.summary.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.summary.diagnosis = diagnosis;
+  result.summary.seconds = elapsed();
   return result;
 }
 

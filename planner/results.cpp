@@ -22,10 +22,6 @@ using nlohmann::json;
 
 json Vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-double RankValue(const GraspResult& g, RankBy rank_by) {
-  return rank_by == RankBy::kVolume ? g.volume : g.epsilon;
-}
-
 // the reason without its details: "collides with obstacle wall at path pose 3" -> counted under
 // "collides with obstacle"; "not force closure: rank 5 < 6" -> "not force closure"
 std::string ReasonCategory(const std::string& reason) {
@@ -81,6 +77,21 @@ struct Reader {
   }
 };
 
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(); }
+
+json NaturalJson(const Naturalness& n) {
+  return {{"score", n.score},         {"palm", Optional(n.palm)},   {"wrap", Optional(n.wrap)},
+          {"opposition", n.opposition}, {"comfort", n.comfort},     {"closure", n.closure}};
+}
+
+json TaskJson(const TaskQuality& t) {
+  return {{"gravity_load", Optional(t.gravity_load)},
+          {"worst_pose", t.worst_pose},
+          {"wrench_scale", Optional(t.wrench_scale)}};
+}
+
+std::string CsvOptional(const std::optional<double>& v) { return v ? Num(*v) : std::string(); }
+
 }  // namespace
 
 Eigen::Isometry3d GraspResult::X_WH() const {
@@ -90,11 +101,41 @@ Eigen::Isometry3d GraspResult::X_WH() const {
   return X;
 }
 
+double RankValue(const GraspResult& g, RankBy rank_by) {
+  switch (rank_by) {
+    case RankBy::kVolume: return g.volume;
+    case RankBy::kNatural: return g.natural ? g.natural->score : 0.0;
+    case RankBy::kTask:
+      if (!g.task) return 0.0;
+      if (g.task->wrench_scale) return *g.task->wrench_scale;
+      return g.task->gravity_load ? *g.task->gravity_load : 0.0;
+    case RankBy::kEpsilon: break;
+  }
+  return g.epsilon;
+}
+
+RankBy ParseRankBy(const std::string& name) {
+  for (RankBy r : {RankBy::kEpsilon, RankBy::kVolume, RankBy::kNatural, RankBy::kTask})
+    if (ToString(r) == name) return r;
+  throw InputError("rank_by: expected epsilon, volume, natural or task (was '" + name + "')");
+}
+
+std::string ToString(RankBy rank_by) {
+  switch (rank_by) {
+    case RankBy::kVolume: return "volume";
+    case RankBy::kNatural: return "natural";
+    case RankBy::kTask: return "task";
+    case RankBy::kEpsilon: break;
+  }
+  return "epsilon";
+}
+
 void RankGrasps(std::vector<GraspResult>& grasps, RankBy rank_by) {
   std::sort(grasps.begin(), grasps.end(), [rank_by](const GraspResult& a, const GraspResult& b) {
     if (a.usable() != b.usable()) return a.usable();
     const double va = RankValue(a, rank_by), vb = RankValue(b, rank_by);
     if (va != vb) return va > vb;
+    if (a.epsilon != b.epsilon) return a.epsilon > b.epsilon;
     return a.id < b.id;
   });
 }
@@ -109,6 +150,7 @@ PlanSummary Summarize(const std::vector<GraspResult>& grasps) {
       if (!s.best_epsilon || g.epsilon > *s.best_epsilon) s.best_epsilon = g.epsilon;
       if (g.volume_computed && (!s.best_volume || g.volume > *s.best_volume))
         s.best_volume = g.volume;
+      s.groups = std::max(s.groups, g.group);
     } else {
       ++s.rejections[ReasonCategory(g.rejection)];
     }
@@ -133,12 +175,34 @@ std::string FormatSummary(const PlanSummary& s) {
   if (s.best_epsilon) out << "best epsilon:   " << *s.best_epsilon << "\n";
   else out << "best epsilon:   none (no usable grasp)\n";
   if (s.best_volume) out << "best volume:    " << *s.best_volume << "\n";
+  if (s.groups) out << "distinct:       " << s.groups << " groups of usable grasps\n";
   if (!s.rejections.empty()) {
     out << "rejected:\n";
     std::vector<std::pair<std::string, int>> r(s.rejections.begin(), s.rejections.end());
     std::stable_sort(r.begin(), r.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     for (const auto& [reason, n] : r) out << "  " << std::setw(6) << n << "  " << reason << "\n";
+  }
+  if (!s.diagnosis.empty()) out << "stopped early:  " << s.diagnosis << "\n";
+  return out.str();
+}
+
+std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
+  std::ostringstream out;
+  int k = 0;
+  for (const GraspResult& g : ranked) {
+    if (k >= n) break;
+    if (g.group != k + 1) continue;  // leaders come in group order
+    if (k == 0) out << "best of the first groups:\n";
+    ++k;
+    out << "  #" << k << "  id " << g.id << "  group of " << g.group_size << "  eps "
+        << std::setprecision(4) << g.epsilon;
+    if (g.natural) out << "  natural " << std::setprecision(3) << g.natural->score;
+    out << "  palm " << std::fixed << std::setprecision(1) << 1000 * g.palm_gap << " mm";
+    out.unsetf(std::ios::floatfield);
+    if (g.task && g.task->gravity_load) out << "  gravity load " << std::setprecision(3) << *g.task->gravity_load;
+    if (g.task && g.task->wrench_scale) out << "  task scale " << std::setprecision(3) << *g.task->wrench_scale;
+    out << "\n";
   }
   return out.str();
 }
@@ -152,7 +216,12 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
   doc["dof_names"] = info.dof_names;
   const PlanSettings& st = info.settings;
   doc["settings"] = {{"seed", st.seed},
-                     {"rank_by", st.rank_by == RankBy::kVolume ? "volume" : "epsilon"},
+                     {"rank_by", ToString(st.rank_by)},
+                     {"approach_mode",
+                      st.approach_mode == ApproachMode::kSeatPalm ? "seat_palm" : "first_contact"},
+                     {"group_distance", st.group_distance},
+                     {"sample_near_good_rolls", st.sample_near_good_rolls},
+                     {"diagnose_after", st.diagnose_after},
                      {"query_mode", st.query_mode == sim::QueryMode::kReference ? "reference" : "fast"},
                      {"contact_tolerance", st.contact_tolerance},
                      {"compute_volume", st.compute_volume},
@@ -160,12 +229,25 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                      {"standoff", st.standoff}};
   if (st.grasps) doc["settings"]["grasps"] = *st.grasps;
   if (st.time_s) doc["settings"]["time_s"] = *st.time_s;
+  // how to re-score a grasp from this file alone (README "Grasp quality")
+  doc["wrench_model"] = {
+      {"friction_pyramid",
+       "edge k of m: f_k = n + mu (cos(2 pi k/m) t1 + sin(2 pi k/m) t2), n the unit inward normal"},
+      {"tangent_basis",
+       "t1 = e_i - n_i n normalised, e_i the world axis with the smallest |n_i| (the first such "
+       "axis on a tie, x before y before z); t2 = n x t1"},
+      {"torque", "tau_k = (position - torque_origin) x f_k / torque_scale"},
+      {"mu_zero", "mu = 0: one wrench per contact, the normal force"},
+      {"epsilon",
+       "min over the facets of the convex hull of all edge wrenches of the origin's distance "
+       "inside the facet's hyperplane; force closure iff epsilon > 1e-10"},
+      {"volume", "6D volume of that hull (null where not computed)"}};
   doc["approach"] = {{"point", Vec3(info.approach.p_W)},
                      {"normal", Vec3(info.approach.n_W)},
                      {"direction", Vec3(info.approach.d_W)}};
-  const Eigen::Quaterniond q_WO(info.X_WO.linear());
-  doc["part_pose"] = {{"position", Vec3(info.X_WO.translation())},
-                      {"quaternion_wxyz", {q_WO.w(), q_WO.x(), q_WO.y(), q_WO.z()}}};
+  const Eigen::Quaterniond q_WP(info.X_WP.linear());
+  doc["part_pose"] = {{"position", Vec3(info.X_WP.translation())},
+                      {"quaternion_wxyz", {q_WP.w(), q_WP.x(), q_WP.y(), q_WP.z()}}};
   json rej = json::object();
   for (const auto& [reason, n] : summary.rejections) rej[reason] = n;
   doc["summary"] = {{"samples", summary.samples},
@@ -173,7 +255,9 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                     {"usable", summary.usable},
                     {"rejections", rej},
                     {"best_epsilon", summary.best_epsilon ? json(*summary.best_epsilon) : json()},
-                    {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()}};
+                    {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()},
+                    {"groups", summary.groups},
+                    {"diagnosis", summary.diagnosis.empty() ? json() : json(summary.diagnosis)}};
   json list = json::array();
   int rank = 0;
   for (const GraspResult& g : grasps) {
@@ -200,6 +284,11 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["force_closure"] = g.force_closure;
     j["rejection"] = g.usable() ? json() : json(g.rejection);
     j["approach_distance"] = g.approach_distance;
+    j["palm_gap"] = g.palm_gap;
+    j["group"] = g.group;
+    j["group_size"] = g.group_size;
+    j["natural"] = g.natural ? NaturalJson(*g.natural) : json();
+    j["task"] = g.task ? TaskJson(*g.task) : json();
     if (g.shake) {
       const ShakeOutcome& k = *g.shake;
       j["shake"] = {{"passed", k.passed},
@@ -228,7 +317,8 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
 std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
   std::ostringstream out;
   out << "rank,id,usable,force_closure,epsilon,volume,contacts,rejection,roll_rad,"
-         "px,py,pz,qw,qx,qy,qz,sample_seed\n";
+         "px,py,pz,qw,qx,qy,qz,sample_seed,group,group_size,natural,palm,wrap,opposition,"
+         "comfort,closure,palm_gap,gravity_load,wrench_scale\n";
   int rank = 0;
   for (const GraspResult& g : grasps) {
     const Eigen::Quaterniond q = g.q_WH.normalized();
@@ -236,7 +326,19 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
         << "," << Num(g.epsilon) << "," << (g.volume_computed ? Num(g.volume) : "") << "," << g.contacts.size() << ","
         << Csv(g.rejection) << "," << Num(g.roll) << "," << Num(g.p_WH.x()) << ","
         << Num(g.p_WH.y()) << "," << Num(g.p_WH.z()) << "," << Num(q.w()) << "," << Num(q.x())
-        << "," << Num(q.y()) << "," << Num(q.z()) << "," << g.sample_seed << "\n";
+        << "," << Num(q.y()) << "," << Num(q.z()) << "," << g.sample_seed << "," << g.group
+        << "," << g.group_size << ",";
+    if (g.natural) {
+      out << Num(g.natural->score) << "," << CsvOptional(g.natural->palm) << ","
+          << CsvOptional(g.natural->wrap) << "," << Num(g.natural->opposition) << ","
+          << Num(g.natural->comfort) << "," << Num(g.natural->closure);
+    } else {
+      out << ",,,,,";
+    }
+    out << "," << Num(g.palm_gap) << ",";
+    if (g.task) out << CsvOptional(g.task->gravity_load) << "," << CsvOptional(g.task->wrench_scale);
+    else out << ",";
+    out << "\n";
   }
   return out.str();
 }
@@ -311,6 +413,44 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
     if (!rejection.is_null()) g.rejection = r.String(rejection, at + ".rejection");
     if (j.contains("approach_distance"))
       g.approach_distance = r.Number(j["approach_distance"], at + ".approach_distance");
+    if (j.contains("palm_gap")) g.palm_gap = r.Number(j["palm_gap"], at + ".palm_gap");
+    if (j.contains("group")) {
+      const json& group = j["group"];
+      const json& size = r.Field(j, at, "group_size");
+      if (!group.is_number_integer() || group.get<int>() < 0) r.Fail(at + ".group", "an integer >= 0", group);
+      if (!size.is_number_integer() || size.get<int>() < 0) r.Fail(at + ".group_size", "an integer >= 0", size);
+      g.group = group.get<int>();
+      g.group_size = size.get<int>();
+    }
+    const auto optional_number = [&](const json& obj, const std::string& where,
+                                     const char* key) -> std::optional<double> {
+      const json& v = r.Field(obj, where, key);
+      if (v.is_null()) return std::nullopt;
+      return r.Number(v, where + "." + key);
+    };
+    if (j.contains("natural") && !j["natural"].is_null()) {
+      const json& nj = j["natural"];
+      const std::string nat = at + ".natural";
+      Naturalness n;
+      n.score = r.Number(r.Field(nj, nat, "score"), nat + ".score");
+      n.palm = optional_number(nj, nat, "palm");
+      n.wrap = optional_number(nj, nat, "wrap");
+      n.opposition = r.Number(r.Field(nj, nat, "opposition"), nat + ".opposition");
+      n.comfort = r.Number(r.Field(nj, nat, "comfort"), nat + ".comfort");
+      n.closure = r.Number(r.Field(nj, nat, "closure"), nat + ".closure");
+      g.natural = n;
+    }
+    if (j.contains("task") && !j["task"].is_null()) {
+      const json& tj = j["task"];
+      const std::string task = at + ".task";
+      TaskQuality t;
+      t.gravity_load = optional_number(tj, task, "gravity_load");
+      t.wrench_scale = optional_number(tj, task, "wrench_scale");
+      const json& worst = r.Field(tj, task, "worst_pose");
+      if (!worst.is_number_integer()) r.Fail(task + ".worst_pose", "an integer", worst);
+      t.worst_pose = worst.get<int>();
+      g.task = t;
+    }
     if (j.contains("shake") && !j["shake"].is_null()) {
       const json& sh = j["shake"];
       ShakeOutcome s;
@@ -375,7 +515,7 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
   if (doc.contains("scene") && !doc["scene"].is_null()) info.scene = r.String(doc["scene"], "scene");
   if (doc.contains("part_pose")) {
     const json& pose = doc["part_pose"];
-    info.X_WO.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
+    info.X_WP.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
     const json& q = r.Field(pose, "part_pose", "quaternion_wxyz");
     if (!q.is_array() || q.size() != 4) r.Fail("part_pose.quaternion_wxyz", "an array of 4 numbers", q);
     const Eigen::Quaterniond quat(r.Number(q[0], "part_pose.quaternion_wxyz[0]"),
@@ -383,7 +523,7 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
                                   r.Number(q[2], "part_pose.quaternion_wxyz[2]"),
                                   r.Number(q[3], "part_pose.quaternion_wxyz[3]"));
     if (std::abs(quat.norm() - 1) > 1e-6) r.Fail("part_pose.quaternion_wxyz", "a unit quaternion", q);
-    info.X_WO.linear() = quat.normalized().toRotationMatrix();
+    info.X_WP.linear() = quat.normalized().toRotationMatrix();
   }
   return info;
 }

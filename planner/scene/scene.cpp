@@ -102,14 +102,6 @@ std::string Located(const std::string& file, int line, const std::string& what) 
   Fail(ctx, v.line, v.path + ": expected " + expected + " (was " + Describe(v.node) + ")");
 }
 
-std::string Normalised(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == ' ' || c == '_' || c == '-') continue;
-    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return out;
-}
 
 /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 int EditDistance(const std::string& a, const std::string& b) {
@@ -132,11 +124,11 @@ int EditDistance(const std::string& a, const std::string& b) {
 /// The closest candidate to `word` (case, spaces, '_' and '-' ignored), or "" when none is
 /// close: within an edit distance of about a third of its length, or starting with `word`.
 std::string Suggest(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string w = Normalised(word);
+  const std::string w = hand::NormalisedName(word);
   std::string best;
   int best_distance = std::numeric_limits<int>::max();
   for (const std::string& c : candidates) {
-    const std::string n = Normalised(c);
+    const std::string n = hand::NormalisedName(c);
     int d = EditDistance(w, n);
     const int limit = std::clamp(static_cast<int>(n.size()) / 3, 1, 3);
     if (d > limit && !(w.size() >= 3 && n.rfind(w, 0) == 0)) continue;
@@ -463,7 +455,7 @@ std::vector<ObstacleSpec> ReadObstacles(const Context& ctx, const Value& v) {
     o.line = item.line;
     std::tie(o.mesh, o.mesh_scale) = ReadMesh(ctx, s);
     o.name = s.Has("name") ? String(ctx, *s.Get("name")) : fs::path(o.mesh).stem().string();
-    if (auto p = s.Get("pose")) o.X_WO = ReadPose(ctx, *p);
+    if (auto p = s.Get("pose")) o.X_WB = ReadPose(ctx, *p);
     if (names.count(o.name)) {
       Fail(ctx, s.Has("name") ? s.KeyLine("name") : item.line,
            item.path + ": duplicate obstacle name \"" + o.name + "\" (first used on line " +
@@ -603,7 +595,8 @@ ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
 PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"seed", "time_s", "grasps", "threads", "rank_by", "max_samples",
                            "contact_tolerance_mm", "approach_step_mm", "standoff_mm",
-                           "reference"});
+                           "reference", "approach", "group_distance_mm", "diagnose_after",
+                           "roll_sampling"});
   PlanSettings p;
   p.threads = 0;
   double approach_step = 2e-3;
@@ -621,7 +614,23 @@ PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
   if (auto x = s.Get("grasps")) p.grasps = PositiveInt(ctx, *x);
   if (auto x = s.Get("threads")) p.threads = PositiveInt(ctx, *x, 1024);
   if (auto x = s.Get("rank_by")) {
-    p.rank_by = Choice<RankBy>(ctx, *x, {{"epsilon", RankBy::kEpsilon}, {"volume", RankBy::kVolume}});
+    p.rank_by = Choice<RankBy>(ctx, *x, {{"epsilon", RankBy::kEpsilon},
+                                         {"volume", RankBy::kVolume},
+                                         {"natural", RankBy::kNatural},
+                                         {"task", RankBy::kTask}});
+  }
+  if (auto x = s.Get("approach")) {
+    p.approach_mode = Choice<ApproachMode>(
+        ctx, *x, {{"seat_palm", ApproachMode::kSeatPalm}, {"first_contact", ApproachMode::kFirstContact}});
+  }
+  if (auto x = s.Get("roll_sampling")) {
+    p.sample_near_good_rolls = Choice<bool>(ctx, *x, {{"near", true}, {"uniform", false}});
+  }
+  if (auto x = s.Get("group_distance_mm")) {
+    p.group_distance = kMm * NumberIn(ctx, *x, 0, 1000, true, false, "a distance in mm in (0, 1000]");
+  }
+  if (auto x = s.Get("diagnose_after")) {
+    p.diagnose_after = static_cast<int>(Integer(ctx, *x, 0, 100000000, "an integer >= 0 (0: never)"));
   }
   if (auto x = s.Get("max_samples")) p.max_samples = PositiveInt(ctx, *x);
   if (auto x = s.Get("contact_tolerance_mm")) {
@@ -643,8 +652,22 @@ PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
 }
 
 QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<double>& friction) {
-  const Section s(ctx, v, {"mu", "edges", "torque_scale", "torque_origin"});
+  const Section s(ctx, v, {"mu", "edges", "torque_scale", "torque_origin", "task_wrenches"});
   QualitySpec q;
+  if (auto x = s.Get("task_wrenches")) {
+    if (!x->node.IsSequence() || x->node.size() == 0)
+      Expected(ctx, *x, "a list of wrenches, each {force_n: [x, y, z], torque_nm: [x, y, z]}");
+    for (size_t i = 0; i < x->node.size(); ++i) {
+      const Value item = Item(*x, i);
+      const Section w(ctx, item, {"force_n", "torque_nm"});
+      TaskWrench t;
+      if (auto f = w.Get("force_n")) t.f_W = Vec3(ctx, *f, "[x, y, z] in newtons");
+      if (auto m = w.Get("torque_nm")) t.tau_W = Vec3(ctx, *m, "[x, y, z] in newton metres");
+      if (t.f_W.norm() == 0 && t.tau_W.norm() == 0)
+        Expected(ctx, item, "a non-zero force_n or torque_nm");
+      q.task_wrenches_P.push_back(t);
+    }
+  }
   if (friction) q.mu = *friction;
   if (auto x = s.Get("mu")) {
     q.mu = NumberIn(ctx, *x, 0, 5, false, false, "a friction coefficient in [0, 5]");
@@ -661,7 +684,7 @@ QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<
     if (x->node.IsScalar()) {
       if (x->node.Scalar() != "com") Expected(ctx, *x, "\"com\" or a point [x, y, z] in the part frame");
     } else {
-      q.p_PO = Point(ctx, *x);
+      q.p_PT = Point(ctx, *x);
     }
   }
   return q;

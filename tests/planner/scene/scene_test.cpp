@@ -78,7 +78,7 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.5);
   EXPECT_EQ(s.quality.edges, 8);
   EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kRmax);
-  EXPECT_FALSE(s.quality.p_PO.has_value());
+  EXPECT_FALSE(s.quality.p_PT.has_value());
   EXPECT_FALSE(s.shake.enabled);  // plan shakes only when asked
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.01);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kEnvironmentClearance);
@@ -90,6 +90,38 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_TRUE(s.output.dir.empty());
   EXPECT_EQ(s.output.top, 10);
   EXPECT_TRUE(s.output.png);
+}
+
+TEST(SceneValues, ChoosingAGraspKeysAreReadIntoThePlannerAndQualitySettings) {
+  const SceneSpec s = Parse(Lines({
+      kPart, "units: mm",
+      "planner: {rank_by: natural, approach: first_contact, roll_sampling: uniform,",
+      "          group_distance_mm: 25, diagnose_after: 0}",
+      "quality: {task_wrenches: [{force_n: [0, 0, -20]}, {torque_nm: [0.5, 0, 0]}]}"}));
+  EXPECT_EQ(s.planner.rank_by, RankBy::kNatural);
+  EXPECT_EQ(s.planner.approach_mode, ApproachMode::kFirstContact);
+  EXPECT_FALSE(s.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(s.planner.group_distance, 0.025);
+  EXPECT_EQ(s.planner.diagnose_after, 0);
+  ASSERT_EQ(s.quality.task_wrenches_P.size(), 2u);
+  EXPECT_EQ(s.quality.task_wrenches_P[0].f_W, Eigen::Vector3d(0, 0, -20)) << "newtons, not scene units";
+  EXPECT_EQ(s.quality.task_wrenches_P[1].tau_W, Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_EQ(Parse(Lines({kPart, "planner: {rank_by: task}"})).planner.rank_by, RankBy::kTask);
+  const SceneSpec d = Parse(kPart);
+  EXPECT_EQ(d.planner.approach_mode, ApproachMode::kSeatPalm);
+  EXPECT_TRUE(d.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(d.planner.group_distance, 0.04);
+  EXPECT_EQ(d.planner.diagnose_after, 500);
+}
+
+TEST(SceneErrors, AZeroTaskWrenchIsAnErrorAtItsLine) {
+  try {
+    Parse(Lines({kPart, "quality:", "  task_wrenches:", "    - {force_n: [0, 0, 0]}"}));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith("t.yaml:4:"));
+    EXPECT_THAT(e.what(), HasSubstr("a non-zero force_n or torque_nm"));
+  }
 }
 
 TEST(SceneDefaults, PartFrictionIsTheDefaultMuAndQualityMuOverridesIt) {
@@ -154,7 +186,7 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_DOUBLE_EQ(s.quality.mu, 0.7);
   EXPECT_EQ(s.quality.edges, 12);
   EXPECT_EQ(s.quality.torque_scale, QualityParams::TorqueScaleKind::kHalfBbox);
-  EXPECT_TRUE(s.quality.p_PO->isApprox(Eigen::Vector3d(0, 0, 0.1)));
+  EXPECT_TRUE(s.quality.p_PT->isApprox(Eigen::Vector3d(0, 0, 0.1)));
   EXPECT_TRUE(s.shake.enabled);
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
   EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
@@ -192,7 +224,7 @@ TEST(SceneUnits, UnsuffixedLengthsAreScaledToMetres) {
     EXPECT_TRUE(s.part.X_WP.translation().isApprox(scale * Eigen::Vector3d(10, 20, 30)));
     EXPECT_TRUE(s.part.p_PCm->isApprox(scale * Eigen::Vector3d(1, 2, 3)));
     EXPECT_TRUE(s.approach->p_PA.isApprox(scale * Eigen::Vector3d(4, 5, 6)));
-    EXPECT_TRUE(s.quality.p_PO->isApprox(scale * Eigen::Vector3d(7, 8, 9)));
+    EXPECT_TRUE(s.quality.p_PT->isApprox(scale * Eigen::Vector3d(7, 8, 9)));
     EXPECT_TRUE(s.render.camera->eye.isApprox(scale * Eigen::Vector3d(1, 1, 1)));
   }
 }
@@ -406,8 +438,8 @@ TEST(SceneErrors, WrongTypeNamesTheKeyTheLineAndTheValue) {
             "t.yaml:2: shake.grip_safety: expected a factor in [1, 20] (was \"0.5\")");
   EXPECT_EQ(ErrorOf(Lines({kPart, "planner: 5"})),
             "t.yaml:2: planner: expected a mapping with keys seed, time_s, grasps, threads, "
-            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm or "
-            "reference (was \"5\")");
+            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm, "
+            "reference, approach, group_distance_mm, diagnose_after or roll_sampling (was \"5\")");
 }
 
 TEST(SceneErrors, LongValuesAreCutShortInMessages) {
