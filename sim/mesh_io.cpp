@@ -2,10 +2,16 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,13 +19,17 @@
 #include <new>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 #include <utility>
 
 #include "sim/error.h"
+#include "sim/mesh_precheck.h"
 
 namespace graspsim::sim {
 namespace {
+
+constexpr const char* kMemoryLimitVariable = "GRASPSIM_MEMORY_LIMIT";
 
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -149,6 +159,84 @@ void AppendNode(const std::string& path, const aiScene& scene, const aiNode& nod
   }
 }
 
+// A read-only view of a whole file (mmap), unmapped on destruction.
+class MappedFile {
+ public:
+  MappedFile(const std::string& path, std::size_t size) : size_(size) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) ThrowAt(path, "cannot open the file (" + std::string(std::strerror(errno)) + ")");
+    void* data = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    const int map_errno = errno;
+    ::close(fd);
+    if (data == MAP_FAILED) {
+      ThrowAt(path, "cannot read the file (" + std::string(std::strerror(map_errno)) + ")");
+    }
+    data_ = data;
+  }
+  ~MappedFile() { ::munmap(data_, size_); }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// Refuses a file of `size` bytes whose estimated peak memory exceeds the limit.
+void CheckMemory(const std::string& path, std::uintmax_t size, const LoadOptions& options) {
+  const std::size_t limit =
+      options.memory_limit_bytes > 0 ? options.memory_limit_bytes : DefaultMemoryLimitBytes();
+  const std::size_t needed = EstimatedPeakBytes(path, size);
+  if (limit > 0 && needed > limit) {
+    ThrowAt(path, "mesh too large to load (a " + Megabytes(static_cast<std::size_t>(size)) +
+                      " file needs about " + Megabytes(needed) + " of memory, the limit is " +
+                      Megabytes(limit) + "; see " + kMemoryLimitVariable + ")");
+  }
+}
+
+// The importer as LoadMesh uses it: only linear-time steps, no vertex joining (RepairMesh welds
+// with a hash grid), no normals; a skeleton without geometry must not become a mesh of bones.
+constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
+
+void ConfigureImporter(Assimp::Importer& importer) {
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+}
+
+// The merged triangle soup of an imported scene (nullptr: the importer's error).
+TriangleMesh ToTriangleMesh(const std::string& path, const Assimp::Importer& importer,
+                            const aiScene* scene, const LoadOptions& options) {
+  const std::string format = MeshFormatName(path);
+  if (scene == nullptr) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "unknown reason";
+    // assimp's validation of a file without surfaces, in our words with assimp's as the detail
+    if (why.find("contains no faces") != std::string::npos ||
+        why.find("contains no vertices") != std::string::npos ||
+        why.find("mNumMeshes is 0") != std::string::npos) {
+      ThrowAt(path, format + " file has no triangles (expected a surface; assimp: " + why + ")");
+    }
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (!importer.IsExtensionSupported(ext)) {
+      ThrowAt(path, "not a mesh format graspsim reads (was '" + ext +
+                        "', expected STL, OBJ, PLY, OFF, glTF, COLLADA, 3MF or another format "
+                        "assimp reads; assimp: " + why + ")");
+    }
+    ThrowAt(path, "cannot read the " + format + " file (assimp: " + why + ")");
+  }
+  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0) {
+    ThrowAt(path, format + " file has no meshes (expected at least one triangle)");
+  }
+  TriangleMesh mesh;
+  if (scene->mRootNode != nullptr) {
+    AppendNode(path, *scene, *scene->mRootNode, aiMatrix4x4(), options.unit_scale, mesh, 0);
+  }
+  if (mesh.triangles.empty()) {
+    ThrowAt(path, format + " file has no triangles (only points or lines; expected a surface)");
+  }
+  return mesh;
+}
+
 TriangleMesh Import(const std::string& path, const LoadOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -158,41 +246,94 @@ TriangleMesh Import(const std::string& path, const LoadOptions& options) {
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) ThrowAt(path, "cannot read the file (" + ec.message() + ")");
   if (size == 0) ThrowAt(path, "file is empty (expected a mesh)");
-  if (!std::ifstream(path, std::ios::binary)) ThrowAt(path, "cannot open the file");
-  const std::size_t limit =
-      options.memory_limit_bytes > 0 ? options.memory_limit_bytes : AvailableMemoryBytes();
-  const std::size_t needed = EstimatedPeakBytes(file, size);
-  if (limit > 0 && needed > limit) {
-    ThrowAt(path, "mesh too large to load (a " + Megabytes(static_cast<std::size_t>(size)) +
-                      " file needs about " + Megabytes(needed) + " of memory, " + Megabytes(limit) +
-                      " available)");
+  CheckMemory(path, size, options);
+  {
+    const MappedFile mapped(path, static_cast<std::size_t>(size));
+    PrecheckMeshBytes(path, mapped.bytes());
   }
-
   Assimp::Importer importer;
-  // a skeleton without geometry must not become a mesh of bones
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-  // only linear-time steps: no vertex joining (RepairMesh welds with a hash grid), no normals
-  const unsigned steps = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, steps);
-  if (scene == nullptr) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "unknown reason";
-    ThrowAt(path, "cannot read mesh (assimp: " + why + ")");
+  ConfigureImporter(importer);
+  const aiScene* scene = importer.ReadFile(path, kImportSteps);
+  return ToTriangleMesh(path, importer, scene, options);
+}
+
+TriangleMesh ImportFromMemory(std::string_view bytes, const std::string& name,
+                              const LoadOptions& options) {
+  if (bytes.empty()) ThrowAt(name, "file is empty (expected a mesh)");
+  CheckMemory(name, bytes.size(), options);
+  PrecheckMeshBytes(name, bytes);
+  std::string hint = std::filesystem::path(name).extension().string();
+  if (!hint.empty()) hint.erase(0, 1);
+  Assimp::Importer importer;
+  ConfigureImporter(importer);
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str());
+  return ToTriangleMesh(name, importer, scene, options);
+}
+
+// Runs an import with our exceptions only: out of memory and assimp's own exceptions become
+// InputError naming the file.
+template <typename ImportFunction>
+TriangleMesh Guarded(const std::string& path, const LoadOptions& options, ImportFunction import) {
+  if (!(std::isfinite(options.unit_scale) && options.unit_scale > 0)) {
+    std::ostringstream s;
+    s << "unit scale should be finite and > 0 (was " << options.unit_scale << ")";
+    ThrowAt(path, s.str());
   }
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0) {
-    ThrowAt(path, "file has no meshes (expected at least one triangle)");
+  try {
+    return import();
+  } catch (const std::bad_alloc&) {
+    ThrowAt(path, "out of memory while loading the mesh (file too large)");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // assimp throws DeadlyImportError and friends through ReadFile only in odd builds
+    ThrowAt(path, "cannot read the " + MeshFormatName(path) + " file (" + e.what() + ")");
   }
-  TriangleMesh mesh;
-  if (scene->mRootNode != nullptr) {
-    AppendNode(path, *scene, *scene->mRootNode, aiMatrix4x4(), options.unit_scale, mesh, 0);
-  }
-  if (mesh.triangles.empty()) {
-    ThrowAt(path, "file has no triangles (only points or lines; expected a surface)");
-  }
-  return mesh;
 }
 
 }  // namespace
+
+std::size_t ParseByteSize(const std::string& text) {
+  const auto bad = [&] {
+    throw InputError("memory size '" + text +
+                     "' not understood (expected a number of bytes with an optional K, M, G or T "
+                     "suffix, e.g. 512M or 2G)");
+  };
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    bad();
+  }
+  std::string suffix = Lower(text.substr(used));
+  if (suffix.size() > 1 && suffix.back() == 'b') suffix.pop_back();  // "MB", "GiB"
+  if (suffix.size() > 1 && suffix.back() == 'i') suffix.pop_back();
+  double unit = 1;
+  if (suffix == "k") unit = 1024.0;
+  else if (suffix == "m") unit = 1024.0 * 1024;
+  else if (suffix == "g") unit = 1024.0 * 1024 * 1024;
+  else if (suffix == "t") unit = 1024.0 * 1024 * 1024 * 1024;
+  else if (!suffix.empty() && suffix != "b") bad();
+  const double bytes = value * unit;
+  if (!(std::isfinite(bytes) && bytes >= 1 &&
+        bytes < static_cast<double>(std::numeric_limits<std::size_t>::max()))) {
+    bad();
+  }
+  return static_cast<std::size_t>(bytes);
+}
+
+std::size_t DefaultMemoryLimitBytes() {
+  if (const char* value = std::getenv(kMemoryLimitVariable); value != nullptr && *value != 0) {
+    try {
+      return ParseByteSize(value);
+    } catch (const InputError& e) {
+      throw InputError(std::string(kMemoryLimitVariable) + ": " + e.what());
+    }
+  }
+  return AvailableMemoryBytes() / 2;
+}
 
 double UnitScale(const std::string& unit_name) {
   const std::string u = Lower(unit_name);
@@ -210,21 +351,12 @@ double UnitScale(const std::string& unit_name) {
 }
 
 TriangleMesh LoadMesh(const std::string& path, const LoadOptions& options) {
-  if (!(std::isfinite(options.unit_scale) && options.unit_scale > 0)) {
-    std::ostringstream s;
-    s << "unit scale should be finite and > 0 (was " << options.unit_scale << ")";
-    ThrowAt(path, s.str());
-  }
-  try {
-    return Import(path, options);
-  } catch (const std::bad_alloc&) {
-    ThrowAt(path, "out of memory while loading the mesh (file too large)");
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    // assimp throws DeadlyImportError and friends through ReadFile only in odd builds
-    ThrowAt(path, std::string("cannot read mesh (") + e.what() + ")");
-  }
+  return Guarded(path, options, [&] { return Import(path, options); });
+}
+
+TriangleMesh LoadMeshFromMemory(std::string_view bytes, const std::string& name,
+                                const LoadOptions& options) {
+  return Guarded(name, options, [&] { return ImportFromMemory(bytes, name, options); });
 }
 
 TriangleMesh LoadMesh(const std::string& path, double unit_scale) {

@@ -17,6 +17,7 @@ namespace {
 
 using testing::Box;
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 using testing::TempDir;
 
 // The message of the InputError that `load` throws ("" when it throws nothing).
@@ -152,28 +153,52 @@ TEST(LoadMesh, NamesTheFileAndTheReasonForEveryBadInput) {
     std::string path;
     std::string reason;
   };
-  const std::vector<Case> cases = {
-      {dir.File("missing.stl"), "no such file"},
-      {dir.Write("empty.stl", ""), "file is empty"},
-      {dir.Write("garbage.stl", "this is not a mesh at all, just some words\n"),
-       "cannot read mesh"},
-      {dir.Write("garbage.obj", std::string("\x01\x02\x03\xff\xfe", 5)), "cannot read mesh"},
-      {dir.Write("mesh.xyzzy", "v 0 0 0\n"), "cannot read mesh"},
-      {dir.Write("nan.stl", nan_stl), "non-finite coordinate"},
-      {dir.Write("inf.stl", inf_stl), "non-finite coordinate"},
-      {dir.Write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n"), "no triangles"},
-      {dir.Write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n"), "no triangles"},
-      {dir.Write("truncated.off", "OFF\n8 2 0\n0 0 0\n1 0 0\n0 1 0\n"), "cannot read mesh"},
-      {dir.Write("bad_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n"), "index out of range"},
-      {dir.Write("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "non-finite coordinate"},
-      {dir.Write("truncated.stl", testing::StlBinary(box).substr(0, 200)), "cannot read mesh"},
-      {dir.path(), "is a directory"},
+  // where: "path: " or "path:line: " as the message starts
+  struct Located {
+    std::string path;
+    std::string where;
+    std::string reason;
   };
-  for (const Case& c : cases) {
+  const std::string d = dir.path();
+  const std::vector<Located> cases = {
+      {dir.File("missing.stl"), "", "no such file"},
+      {dir.Write("empty.stl", ""), "", "file is empty"},
+      {dir.Write("garbage.stl", "this is not a mesh at all, just some words\n"), "",
+       "binary STL file: shorter than its 84-byte header (was 43 bytes"},
+      {dir.Write("garbage.obj", std::string("\x01\x02\x03\xff\xfe", 5)), "",
+       "cannot read the OBJ file (assimp: "},
+      {dir.Write("mesh.xyzzy", "v 0 0 0\n"), "",
+       "not a mesh format graspsim reads (was '.xyzzy', expected STL, OBJ"},
+      {dir.Write("nan.stl", nan_stl), "",
+       "binary STL file: triangle 0 has a non-finite coordinate (was nan at byte 96"},
+      {dir.Write("inf.stl", inf_stl), "",
+       "binary STL file: triangle 0 has a non-finite coordinate (was inf at byte 100"},
+      {dir.Write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n"), "",
+       "OBJ file has no triangles"},
+      {dir.Write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n"), "",
+       "OBJ file has no triangles"},
+      {dir.Write("truncated.off", "OFF\n8 2 0\n0 0 0\n1 0 0\n0 1 0\n"), ":2",
+       "OFF file: header declares more than the file can hold (was 8 vertices and 2 faces"},
+      {dir.Write("cut.off", "OFF\n4 2 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n0.0 0.0 1.0\n3 0 1 2\n3 0 1"),
+       ":8", "OFF file: face 1 lists 2 of its 3 corners (was '3 0 1', expected 3; the file "
+             "ends in this line: it looks cut short)"},
+      {dir.Write("bad_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n"), ":3",
+       "OBJ file: face refers to a missing vertex (was 9, expected 1 to 2"},
+      {dir.Write("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), ":1",
+       "OBJ file: vertex has a non-finite coordinate (was 'nan', expected a finite number)"},
+      {dir.Write("cut.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2"), ":4",
+       "OBJ file: face has 2 corners (was 'f 1 2', expected at least 3; the file ends in this "
+       "line: it looks cut short)"},
+      {dir.Write("truncated.stl", testing::StlBinary(box).substr(0, 200)), "",
+       "binary STL file: cut short after triangle 2 of 12 (was 200 bytes, expected 84 + 50 x 12 "
+       "= 684)"},
+      {d, "", "is a directory"},
+  };
+  for (const Located& c : cases) {
     SCOPED_TRACE(c.path);
     const std::string message = ErrorOf([&] { LoadMesh(c.path); });
     ASSERT_FALSE(message.empty()) << "loaded without error";
-    EXPECT_THAT(message, HasSubstr(c.path + ": "));
+    EXPECT_THAT(message, StartsWith(c.path + c.where + ": "));
     EXPECT_THAT(message, HasSubstr(c.reason));
   }
 }

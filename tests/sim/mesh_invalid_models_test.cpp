@@ -1,0 +1,103 @@
+// Every file of assimp-testmodels' invalid/ folder (empty files, out-of-range indices, a 309-byte
+// OFF whose header claims 353535235358 vertices) is refused with an InputError naming the file.
+// Each load runs in a child process under a memory limit (2 GiB of address space, except under
+// ASan, whose shadow memory needs more) and a generous 60 s alarm, so that a regression fails
+// this test instead of taking the machine's memory.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "sim/error.h"
+#include "sim/mesh_io.h"
+
+namespace graspsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kInvalid = "/usr/share/assimp/models/invalid";
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kLimitAddressSpace = false;
+#else
+constexpr bool kLimitAddressSpace = true;
+#endif
+
+// What a load in a child process came to: "refused: <message>", "loaded", "other: <what>", or
+// "killed by signal N" (the alarm, or the memory limit's std::bad_alloc escaping as abort).
+std::string LoadInChild(const std::string& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return "pipe failed";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    if (kLimitAddressSpace) {
+      const rlimit limit{2ull << 30, 2ull << 30};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
+    ::alarm(60);
+    std::string result;
+    try {
+      LoadMesh(path);
+      result = "loaded";
+    } catch (const InputError& e) {
+      result = std::string("refused: ") + e.what();
+    } catch (const std::exception& e) {
+      result = std::string("other: ") + e.what();
+    }
+    [[maybe_unused]] const ssize_t n = ::write(fds[1], result.data(), result.size());
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string out;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, n);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return out;
+}
+
+TEST(AssimpInvalidModels, EachIsRefusedWithItsPathAndOurReason) {
+  if (!fs::is_directory(kInvalid)) GTEST_SKIP() << "assimp-testmodels is not installed";
+  // the reason for the files whose defect is known (readme.txt of the folder)
+  const std::map<std::string, std::string> reasons = {
+      {"OutOfMemory.off",
+       "OutOfMemory.off:2: OFF file: header declares more than the file can hold (was "
+       "353535235358 vertices and 6 faces"},
+      {"malformed.obj", "OBJ file: cannot read face corner '0' as a vertex number"},
+      {"malformed2.obj", "malformed2.obj:23: OBJ file: face has 0 corners (was 'f'"},
+      {"emptyIrrMesh.xml", "cannot read the XML file (assimp: "},
+      {"readme.txt", "readme.txt: not a mesh format graspsim reads (was '.txt', expected STL"},
+  };
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(kInvalid)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  int refused = 0, empty = 0;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const std::string outcome = LoadInChild(file.string());
+    ASSERT_THAT(outcome, ::testing::StartsWith("refused: " + file.string()));
+    ++refused;
+    if (file.stem() == "empty") {
+      EXPECT_THAT(outcome, ::testing::HasSubstr(": file is empty (expected a mesh)"));
+      ++empty;
+    }
+    if (const auto it = reasons.find(file.filename().string()); it != reasons.end()) {
+      EXPECT_THAT(outcome, ::testing::HasSubstr(it->second));
+    }
+  }
+  EXPECT_EQ(refused, static_cast<int>(files.size()));
+  EXPECT_EQ(empty, 10);
+  EXPECT_GE(refused, 15);  // the folder of assimp 5.2.5
+}
+
+}  // namespace
+}  // namespace graspsim::sim
