@@ -1,5 +1,7 @@
 #include "planner/results.h"
 
+#include "planner/scale_check.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -138,6 +140,7 @@ std::string FormatSummary(const PlanSummary& s) {
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     for (const auto& [reason, n] : r) out << "  " << std::setw(6) << n << "  " << reason << "\n";
   }
+  if (const std::optional<std::string> hint = PlanHint(s)) out << *hint << "\n";
   return out.str();
 }
 
