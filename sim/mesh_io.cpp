@@ -14,6 +14,7 @@
 #include <cstring>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <new>
@@ -25,6 +26,7 @@
 
 #include "sim/error.h"
 #include "sim/mesh_precheck.h"
+#include "sim/mesh_sandbox.h"
 
 namespace graspsim::sim {
 namespace {
@@ -183,10 +185,13 @@ class MappedFile {
   std::size_t size_ = 0;
 };
 
+std::size_t MemoryLimit(const LoadOptions& options) {
+  return options.memory_limit_bytes > 0 ? options.memory_limit_bytes : DefaultMemoryLimitBytes();
+}
+
 // Refuses a file of `size` bytes whose estimated peak memory exceeds the limit.
 void CheckMemory(const std::string& path, std::uintmax_t size, const LoadOptions& options) {
-  const std::size_t limit =
-      options.memory_limit_bytes > 0 ? options.memory_limit_bytes : DefaultMemoryLimitBytes();
+  const std::size_t limit = MemoryLimit(options);
   const std::size_t needed = EstimatedPeakBytes(path, size);
   if (limit > 0 && needed > limit) {
     ThrowAt(path, "mesh too large to load (a " + Megabytes(static_cast<std::size_t>(size)) +
@@ -222,6 +227,8 @@ TriangleMesh ToTriangleMesh(const std::string& path, const Assimp::Importer& imp
                         "', expected STL, OBJ, PLY, OFF, glTF, COLLADA, 3MF or another format "
                         "assimp reads; assimp: " + why + ")");
     }
+    // under the sandbox's memory limit assimp catches std::bad_alloc itself
+    if (why.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
     ThrowAt(path, "cannot read the " + format + " file (assimp: " + why + ")");
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0) {
@@ -235,6 +242,18 @@ TriangleMesh ToTriangleMesh(const std::string& path, const Assimp::Importer& imp
     ThrowAt(path, format + " file has no triangles (only points or lines; expected a surface)");
   }
   return mesh;
+}
+
+// Runs `import` in a child process under the memory and time limits (or here, unless isolated).
+TriangleMesh Sandboxed(const std::string& path, std::uintmax_t size, const LoadOptions& options,
+                       const std::function<TriangleMesh()>& import) {
+  if (!options.isolate) return import();
+  SandboxLimits limits;
+  limits.memory_bytes = MemoryLimit(options);
+  limits.cpu_seconds = options.time_limit_s > 0
+                           ? options.time_limit_s
+                           : 2.0 + static_cast<double>(size) / 1e6;
+  return RunInSandbox(path, MeshFormatName(path), limits, import);
 }
 
 TriangleMesh Import(const std::string& path, const LoadOptions& options) {
@@ -251,10 +270,12 @@ TriangleMesh Import(const std::string& path, const LoadOptions& options) {
     const MappedFile mapped(path, static_cast<std::size_t>(size));
     PrecheckMeshBytes(path, mapped.bytes());
   }
-  Assimp::Importer importer;
-  ConfigureImporter(importer);
-  const aiScene* scene = importer.ReadFile(path, kImportSteps);
-  return ToTriangleMesh(path, importer, scene, options);
+  return Sandboxed(path, size, options, [&] {
+    Assimp::Importer importer;
+    ConfigureImporter(importer);
+    const aiScene* scene = importer.ReadFile(path, kImportSteps);
+    return ToTriangleMesh(path, importer, scene, options);
+  });
 }
 
 TriangleMesh ImportFromMemory(std::string_view bytes, const std::string& name,
@@ -264,11 +285,13 @@ TriangleMesh ImportFromMemory(std::string_view bytes, const std::string& name,
   PrecheckMeshBytes(name, bytes);
   std::string hint = std::filesystem::path(name).extension().string();
   if (!hint.empty()) hint.erase(0, 1);
-  Assimp::Importer importer;
-  ConfigureImporter(importer);
-  const aiScene* scene =
-      importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str());
-  return ToTriangleMesh(name, importer, scene, options);
+  return Sandboxed(name, bytes.size(), options, [&] {
+    Assimp::Importer importer;
+    ConfigureImporter(importer);
+    const aiScene* scene =
+        importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportSteps, hint.c_str());
+    return ToTriangleMesh(name, importer, scene, options);
+  });
 }
 
 // Runs an import with our exceptions only: out of memory and assimp's own exceptions become

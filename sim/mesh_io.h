@@ -21,6 +21,11 @@ struct LoadOptions {
   /// Refuse files whose estimated peak memory exceeds this many bytes; 0 =
   /// DefaultMemoryLimitBytes().
   std::size_t memory_limit_bytes = 0;
+  /// CPU seconds the importer may take; 0 = 2 s + 1 s per MB of file (whole seconds).
+  double time_limit_s = 0;
+  /// Run the importer in a child process (sim/mesh_sandbox.h) under the memory and time limits,
+  /// so a hang, a crash or a runaway allocation in assimp becomes an InputError.
+  bool isolate = true;
 };
 
 /// Bytes of a size such as "512M", "2G", "1.5GiB" or "100000" (K, M, G, T are powers of 1024).

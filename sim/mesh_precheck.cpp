@@ -716,7 +716,9 @@ std::string MeshFormatName(const std::string& path_or_extension) {
     case MeshFormat::kOther:
       break;
   }
-  std::string ext = std::filesystem::path(path_or_extension).extension().string();
+  std::string ext = Lower(std::filesystem::path(path_or_extension).extension().string());
+  if (ext == ".dae" || ext == ".zae") return "COLLADA";
+  if (ext == ".gltf" || ext == ".glb") return "glTF";
   if (!ext.empty()) ext.erase(0, 1);
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
