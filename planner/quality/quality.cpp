@@ -2,6 +2,7 @@
 
 #include "planner/quality/quality.h"
 
+#include <Eigen/Geometry>  // cross(): clang instantiates it only with this module
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>

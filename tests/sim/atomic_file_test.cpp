@@ -1,0 +1,172 @@
+// The one atomic writer (sim/atomic_file.h) on a full disk and in a folder it may not write:
+// a clear message, the previous file intact, no temporary left. The disk is a 64 KiB tmpfs or a
+// file-size limit (ulimit -f); the folder is read-only by a bind mount, or by permissions for
+// the user nobody (tests run as root, for whom permissions alone would pass vacuously).
+
+#include "sim/atomic_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "sim/error.h"
+#include "tests/sim/mesh_test_shapes.h"
+
+namespace graspsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::TempDir;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Names(const std::string& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The message of the InputError that WriteFileAtomically(path, contents) throws ("" if none).
+std::string WriteError(const std::string& path, const std::string& contents) {
+  try {
+    WriteFileAtomically(path, contents);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Runs `body` in a forked child and returns what it returned ("child died" when it did not).
+std::string InChild(const std::function<std::string()>& body) {
+  int fds[2];
+  if (::pipe(fds) != 0) return "pipe failed";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    const std::string out = body();
+    [[maybe_unused]] const ssize_t n = ::write(fds[1], out.data(), out.size());
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string out;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, n);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? out : "child died";
+}
+
+// A mount on a folder, unmounted on destruction; ok() false when mounting is not permitted.
+class Mount {
+ public:
+  Mount(const std::string& source, const std::string& target, const char* type,
+        unsigned long flags, const char* data)
+      : target_(target) {
+    ok_ = ::mount(source.c_str(), target.c_str(), type, flags, data) == 0;
+    error_ = errno;
+  }
+  ~Mount() {
+    if (ok_) ::umount2(target_.c_str(), MNT_DETACH);
+  }
+  bool ok() const { return ok_; }
+  std::string error() const { return std::strerror(error_); }
+
+ private:
+  std::string target_;
+  bool ok_ = false;
+  int error_ = 0;
+};
+
+const std::string kOld = "the previous grasps.json\n";
+const std::string kBig(1 << 20, 'x');  // 1 MiB: more than the 64 KiB disk holds
+
+TEST(WriteFileAtomically, OnAFullDiskSaysSoKeepsTheOldFileAndLeavesNoTemporary) {
+  TempDir dir;
+  const std::string disk = dir.File("disk");
+  fs::create_directory(disk);
+  const Mount tmpfs("tmpfs", disk, "tmpfs", 0, "size=64k");
+  if (!tmpfs.ok()) GTEST_SKIP() << "cannot mount a tmpfs here (" << tmpfs.error() << ")";
+  const std::string path = disk + "/grasps.json";
+  WriteFileAtomically(path, kOld);
+  EXPECT_EQ(WriteError(path, kBig),
+            path + ": cannot write (No space left on device, expected space on the device)");
+  EXPECT_EQ(ReadAll(path), kOld);
+  EXPECT_EQ(Names(disk), std::vector<std::string>{"grasps.json"});
+}
+
+TEST(WriteFileAtomically, OverTheFileSizeLimitSaysSoKeepsTheOldFileAndLeavesNoTemporary) {
+  TempDir dir;
+  const std::string path = dir.File("grasps.json");
+  WriteFileAtomically(path, kOld);
+  const std::string message = InChild([&] {
+    const rlimit limit{64 << 10, 64 << 10};  // ulimit -f 64
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    ::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG instead of killing us
+    return WriteError(path, kBig);
+  });
+  EXPECT_EQ(message, path + ": cannot write (File too large, expected space on the device)");
+  EXPECT_EQ(ReadAll(path), kOld);
+  EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"grasps.json"});
+}
+
+TEST(WriteFileAtomically, InAReadOnlyFolderSaysSoAndKeepsTheOldFile) {
+  TempDir dir;
+  const std::string folder = dir.File("out");
+  fs::create_directory(folder);
+  const std::string path = folder + "/grasps.json";
+  WriteFileAtomically(path, kOld);
+  const Mount bind(folder, folder, nullptr, MS_BIND, nullptr);
+  if (!bind.ok()) GTEST_SKIP() << "cannot bind-mount here (" << bind.error() << ")";
+  const Mount read_only(folder, folder, nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr);
+  ASSERT_TRUE(read_only.ok()) << read_only.error();
+  EXPECT_EQ(WriteError(path, "new"),
+            path + ": cannot write (Read-only file system in folder " + folder +
+                ", expected an existing writable folder)");
+  EXPECT_EQ(ReadAll(path), kOld);
+  EXPECT_EQ(Names(folder), std::vector<std::string>{"grasps.json"});
+}
+
+TEST(WriteFileAtomically, InAFolderTheUserMayNotWriteSaysSoAndKeepsTheOldFile) {
+  TempDir dir;
+  const std::string folder = dir.File("out");
+  fs::create_directory(folder);
+  fs::permissions(folder, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(dir.path(), fs::perms::all);  // nobody must reach the folder
+  const std::string path = folder + "/grasps.json";
+  WriteFileAtomically(path, kOld);
+  const bool root = ::geteuid() == 0;
+  if (!root) fs::permissions(folder, fs::perms::owner_write, fs::perm_options::remove);
+  const std::string message = InChild([&] {
+    // as root, become nobody: root may write anywhere and the test would pass vacuously
+    if (root && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return std::string("no setuid");
+    return WriteError(path, "new");
+  });
+  if (!root) fs::permissions(folder, fs::perms::owner_write, fs::perm_options::add);
+  EXPECT_EQ(message, path + ": cannot write (Permission denied in folder " + folder +
+                         ", expected an existing writable folder)");
+  EXPECT_EQ(ReadAll(path), kOld);
+  EXPECT_EQ(Names(folder), std::vector<std::string>{"grasps.json"});
+}
+
+}  // namespace
+}  // namespace graspsim::sim
