@@ -11,6 +11,9 @@ option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # GRASPSIM_FUZZ=ON (clang only, its own build tree: scripts/fuzz) builds tests/fuzz's libFuzzer
 # targets, with every library instrumented for libFuzzer, ASan and UBSan.
 option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+# GRASPSIM_TSAN=ON (build-tsan/, scripts/build tsan) builds everything with ThreadSanitizer;
+# scripts/test runs the threaded tests there (planner, feasibility, shake).
+option(GRASPSIM_TSAN "Build with ThreadSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +35,13 @@ if(GRASPSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(GRASPSIM_TSAN)
+  if(GRASPSIM_SANITIZE OR GRASPSIM_FUZZ)
+    message(FATAL_ERROR "GRASPSIM_TSAN cannot be combined with GRASPSIM_SANITIZE or GRASPSIM_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
+endif()
 if(GRASPSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "GRASPSIM_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), was ${CMAKE_CXX_COMPILER_ID}")
