@@ -91,6 +91,16 @@ void RequirePlausibleScale(const std::string& file, const Eigen::Vector3d& exten
   if (w) throw InputError(file + ": " + w->message + " (--strict)");
 }
 
+std::optional<std::string> ApproachPointWarning(const Eigen::Vector3d& picked_W,
+                                                const Eigen::Vector3d& snapped_W,
+                                                double hand_length_m) {
+  const double distance = (picked_W - snapped_W).norm();
+  if (!(distance > 0.5 * hand_length_m)) return std::nullopt;
+  return "approach point is " + Length(distance) +
+         " from the part's surface (snapped to the closest point): is it in the part frame and "
+         "in the scene's units?";
+}
+
 std::optional<std::string> PlanHint(const PlanSummary& summary) {
   if (summary.samples == 0 || summary.usable > 0 || summary.rejections.size() != 1) {
     return std::nullopt;

@@ -40,6 +40,14 @@ void RequirePlausibleScale(const std::string& file, const Eigen::Vector3d& exten
                            double hand_length_m, double mesh_unit_scale,
                            const std::string& unit_setting);
 
+/// A picked approach point `picked_W` farther than half a hand length from the surface point
+/// `snapped_W` it was snapped to (m, world frame), as a warning: "approach point is 560 mm from
+/// the part's surface (snapped to the closest point): is it in the part frame and in the scene's
+/// units?"; nothing when closer.
+std::optional<std::string> ApproachPointWarning(const Eigen::Vector3d& picked_W,
+                                                const Eigen::Vector3d& snapped_W,
+                                                double hand_length_m);
+
 /// What to check when every sample of a plan failed the same way (all "no contact", all "not
 /// force closure", all colliding with obstacles), as one line without '\n'; nothing when some
 /// sample is usable or the failures are mixed.

@@ -82,6 +82,17 @@ TEST(RequirePlausibleScale, ThrowsTheWarningNamingTheFileOnlyWhenImplausible) {
   EXPECT_THROW(CheckPartScale({1, 1, 1}, kHand, -1.0, "units"), InputError);
 }
 
+TEST(ApproachPointWarning, WarnsOnlyBeyondHalfAHandLengthFromTheSurface) {
+  const Eigen::Vector3d snapped(0, 0, 0.15);
+  EXPECT_FALSE(ApproachPointWarning(snapped, snapped, kHand));
+  EXPECT_FALSE(ApproachPointWarning(snapped + Eigen::Vector3d(0, 0, 0.0969), snapped, kHand));
+  const auto far = ApproachPointWarning(snapped + Eigen::Vector3d(0, 0, 0.0971), snapped, kHand);
+  ASSERT_TRUE(far.has_value());
+  EXPECT_EQ(*far,
+            "approach point is 97.1 mm from the part's surface (snapped to the closest point): is "
+            "it in the part frame and in the scene's units?");
+}
+
 PlanSummary Failed(std::map<std::string, int> rejections, int usable = 0) {
   PlanSummary s;
   s.usable = usable;
