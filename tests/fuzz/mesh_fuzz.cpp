@@ -15,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string name = kNames[data[0] % (sizeof kNames / sizeof kNames[0])];
   graspsim::sim::LoadOptions options;
   options.memory_limit_bytes = 256u << 20;  // as a small machine would set it
+  options.time_limit_s = 1;                 // a hang shows as "ran out of time", not a timeout
   try {
     graspsim::sim::LoadMeshFromMemory(
         std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1), name, options);

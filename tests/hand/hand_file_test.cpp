@@ -74,6 +74,34 @@ TEST(HandFile, ReportsAnUnknownParentLink) {
   EXPECT_NE(e.find("unknown parent link 'hand'"), std::string::npos) << e;
 }
 
+// A joint loop (b's parent is c, c's parent is b) cannot be written: a parent must be listed
+// earlier, so the loop is refused at the first link naming a later one.
+TEST(HandFile, RefusesAJointLoopAtTheLinkWhoseParentComesLater) {
+  const std::string e = ErrorOf(kHead + R"(  - name: b
+    parent: c
+    joint:
+      name: jb
+      dofs:
+        - {name: qb, axis: [1, 0, 0], limits_deg: [0, 10]}
+  - name: c
+    parent: b
+    joint:
+      name: jc
+      dofs:
+        - {name: qc, axis: [1, 0, 0], limits_deg: [0, 10]}
+)");
+  EXPECT_EQ(e, "toy.yaml:13: unknown parent link 'c' (expected a link listed earlier)");
+  // a link that is its own parent is the shortest loop
+  const std::string self = ErrorOf(kHead + R"(  - name: b
+    parent: b
+    joint:
+      name: jb
+      dofs:
+        - {name: qb, axis: [1, 0, 0], limits_deg: [0, 10]}
+)");
+  EXPECT_EQ(self, "toy.yaml:13: unknown parent link 'b' (expected a link listed earlier)");
+}
+
 TEST(HandFile, ReportsAGripVectorOfTheWrongLength) {
   const std::string e = ErrorOf(kHead + R"(grips:
   - name: G
