@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
+#include <mutex>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -21,17 +23,87 @@ InputError FileError(const std::string& path, const std::string& what) {
   return InputError(message);
 }
 
-// removes the temporary unless released
+// Temporaries being written, for the signal handler to remove on Ctrl-C (SIGINT), SIGTERM and
+// SIGHUP: fixed slots the handler may read without locks. A slot is 0 free, 1 being filled,
+// 2 holding a live temporary's path.
+constexpr int kSlots = 64;
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+  std::atomic<int> state{0};
+  char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+
+extern "C" void RemoveTemporariesAndReraise(int sig) {
+  for (Slot& slot : g_slots) {
+    if (slot.state.load() == 2) ::unlink(slot.path);
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+// Installs the handler for the signals the program leaves at their default (once).
+void InstallSignalCleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+      struct sigaction action {};
+      action.sa_handler = RemoveTemporariesAndReraise;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(sig, &action, nullptr);
+    }
+  });
+}
+
+// Removes the temporary unless released, also when a signal ends the program meanwhile: the
+// name is registered for the signal handler before the file is created.
 class TemporaryFile {
  public:
-  explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
+  TemporaryFile() { InstallSignalCleanup(); }
   ~TemporaryFile() {
-    if (!path_.empty()) ::unlink(path_.c_str());
+    if (created_) ::unlink(path_.c_str());
+    Free();
   }
-  void Release() { path_.clear(); }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  /// Creates `path` exclusively (O_EXCL); returns the descriptor or -1 with errno set.
+  int Create(const std::string& path) {
+    Free();
+    path_ = path;
+    if (path_.size() < kPathBytes) {
+      for (int i = 0; i < kSlots; ++i) {
+        int expected = 0;
+        if (g_slots[i].state.compare_exchange_strong(expected, 1)) {
+          std::memcpy(g_slots[i].path, path_.c_str(), path_.size() + 1);
+          g_slots[i].state.store(2);
+          slot_ = i;
+          break;
+        }
+      }
+    }
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int open_errno = errno;
+    created_ = fd >= 0;
+    if (!created_) Free();  // not ours (EEXIST) or not made
+    errno = open_errno;
+    return fd;
+  }
+  const std::string& path() const { return path_; }
+  void Release() {
+    created_ = false;
+    Free();
+  }
 
  private:
+  void Free() {
+    if (slot_ >= 0) g_slots[slot_].state.store(0);
+    slot_ = -1;
+  }
   std::string path_;
+  bool created_ = false;
+  int slot_ = -1;
 };
 
 }  // namespace
@@ -43,7 +115,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
   // O_EXCL makes the temporary's name ours alone; mode 0666 lets the umask decide as usual
   static std::atomic<unsigned> counter{0};
-  std::string temp_name;
+  TemporaryFile guard;
   int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     std::string name(".");
@@ -53,8 +125,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     name += '.';
     name += std::to_string(counter++);
     name += ".tmp";
-    temp_name = (target.parent_path() / name).string();
-    fd = ::open(temp_name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    fd = guard.Create((target.parent_path() / name).string());
     if (fd < 0 && errno != EEXIST) break;
   }
   if (fd < 0) {
@@ -63,7 +134,6 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw FileError(path, "cannot write (" + std::string(std::strerror(errno)) + " in folder " +
                               folder + ", expected an existing writable folder)");
   }
-  TemporaryFile guard(temp_name);
   const char* data = contents.data();
   std::size_t left = contents.size();
   while (left > 0) {
@@ -83,7 +153,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw FileError(path, "cannot write (" + std::string(std::strerror(synced ? errno : sync_errno)) +
                               ", expected space on the device)");
   }
-  if (std::rename(temp_name.c_str(), path.c_str()) != 0) {
+  if (std::rename(guard.path().c_str(), path.c_str()) != 0) {
     throw FileError(path, "cannot replace the file (" + std::string(std::strerror(errno)) + ")");
   }
   guard.Release();

@@ -168,5 +168,38 @@ TEST(WriteFileAtomically, InAFolderTheUserMayNotWriteSaysSoAndKeepsTheOldFile) {
   EXPECT_EQ(Names(folder), std::vector<std::string>{"grasps.json"});
 }
 
+// Ctrl-C while the temporary is being written: the program ends as it would (by SIGINT), the old
+// file stays whole and the temporary is removed. The child writes 64 MiB; the parent sends
+// SIGINT as soon as it sees the temporary (tried until one interruption lands mid-write).
+TEST(WriteFileAtomically, InterruptedByCtrlCLeavesTheOldFileAndNoTemporary) {
+  TempDir dir;
+  const std::string path = dir.File("grasps.json");
+  WriteFileAtomically(path, kOld);
+  int interrupted = 0;
+  for (int attempt = 0; attempt < 5 && interrupted == 0; ++attempt) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      WriteFileAtomically(path, std::string(64u << 20, 'y'));
+      ::_exit(0);
+    }
+    // wait for the temporary to appear, then interrupt
+    bool seen = false;
+    for (int i = 0; i < 100000 && !seen; ++i) {
+      seen = Names(dir.path()).size() > 1;
+      if (!seen) ::usleep(100);
+    }
+    if (seen) ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) {
+      ++interrupted;
+      EXPECT_EQ(ReadAll(path), kOld);
+    }
+    EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"grasps.json"});
+    if (!interrupted) WriteFileAtomically(path, kOld);  // the write won the race: start over
+  }
+  EXPECT_EQ(interrupted, 1) << "no SIGINT arrived while the temporary was being written";
+}
+
 }  // namespace
 }  // namespace graspsim::sim
