@@ -22,12 +22,14 @@
 
 #include "sim/error.h"
 #include "tests/sim/mesh_test_shapes.h"
+#include "tests/sim/test_support.h"
 
 namespace graspsim::sim {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::InChild;
 using testing::TempDir;
 
 std::string ReadAll(const std::string& path) {
@@ -52,27 +54,6 @@ std::string WriteError(const std::string& path, const std::string& contents) {
     return e.what();
   }
   return "";
-}
-
-// Runs `body` in a forked child and returns what it returned ("child died" when it did not).
-std::string InChild(const std::function<std::string()>& body) {
-  int fds[2];
-  if (::pipe(fds) != 0) return "pipe failed";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(fds[0]);
-    const std::string out = body();
-    [[maybe_unused]] const ssize_t n = ::write(fds[1], out.data(), out.size());
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string out;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, n);
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? out : "child died";
 }
 
 // A mount on a folder, unmounted on destruction; ok() false when mounting is not permitted.

@@ -16,6 +16,7 @@
 
 #include "sim/error.h"
 #include "sim/mesh_io.h"
+#include "tests/sim/test_support.h"
 
 namespace graspsim::sim {
 namespace {
@@ -32,37 +33,21 @@ constexpr bool kLimitAddressSpace = true;
 // What a load in a child process came to: "refused: <message>", "loaded", "other: <what>", or
 // "killed by signal N" (the alarm, or the memory limit's std::bad_alloc escaping as abort).
 std::string LoadInChild(const std::string& path) {
-  int fds[2];
-  if (::pipe(fds) != 0) return "pipe failed";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(fds[0]);
+  return testing::InChild([&] {
     if (kLimitAddressSpace) {
       const rlimit limit{2ull << 30, 2ull << 30};
       ::setrlimit(RLIMIT_AS, &limit);
     }
     ::alarm(60);
-    std::string result;
     try {
       LoadMesh(path);
-      result = "loaded";
+      return std::string("loaded");
     } catch (const InputError& e) {
-      result = std::string("refused: ") + e.what();
+      return std::string("refused: ") + e.what();
     } catch (const std::exception& e) {
-      result = std::string("other: ") + e.what();
+      return std::string("other: ") + e.what();
     }
-    [[maybe_unused]] const ssize_t n = ::write(fds[1], result.data(), result.size());
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string out;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) out.append(buffer, n);
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
-  return out;
+  });
 }
 
 TEST(AssimpInvalidModels, EachIsRefusedWithItsPathAndOurReason) {

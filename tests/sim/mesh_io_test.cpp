@@ -11,6 +11,7 @@
 #include "sim/mesh_repair.h"
 #include "sim/mesh_topology.h"
 #include "tests/sim/mesh_test_shapes.h"
+#include "tests/sim/test_support.h"
 
 namespace graspsim::sim {
 namespace {
@@ -20,16 +21,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using testing::TempDir;
 
-// The message of the InputError that `load` throws ("" when it throws nothing).
-template <typename F>
-std::string ErrorOf(F load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 std::string Base64(const std::string& bytes) {
   static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -18,6 +18,7 @@
 #include "sim/error.h"
 #include "sim/mesh_io.h"
 #include "tests/sim/mesh_test_shapes.h"
+#include "tests/sim/test_support.h"
 
 namespace graspsim::sim {
 namespace {
@@ -26,15 +27,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using testing::TempDir;
 
-template <typename F>
-std::string ErrorOf(F load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 const std::filesystem::path kModels = "/usr/share/assimp/models";
 

@@ -8,6 +8,7 @@
 
 #include "sim/error.h"
 #include "tests/sim/mesh_test_shapes.h"
+#include "tests/sim/test_support.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool kSanitized = true;
@@ -21,15 +22,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-template <typename F>
-std::string ErrorOf(F load) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(RunInSandbox, ReturnsTheChildsMeshExactly) {
   const TriangleMesh sphere = testing::UvSphere(0.1, 12, 24);
