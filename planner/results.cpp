@@ -238,7 +238,8 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double ("1E400")
     throw InputError(name_for_messages + ": not valid JSON (" + e.what() + ")");
   }
   const Reader r{name_for_messages};
