@@ -2,7 +2,7 @@
 
 #include "planner/quality/quality.h"
 
-#include <Eigen/Geometry>  // cross(): clang instantiates it only with this module
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The one atomic writer (sim/atomic_file.h) on a full disk and in a folder it may not write:
+// The one atomic writer and the whole-file reader (sim/atomic_file.h); the writer on a full disk and in a folder it may not write:
 // a clear message, the previous file intact, no temporary left. The disk is a 64 KiB tmpfs or a
 // file-size limit (ulimit -f); the folder is read-only by a bind mount, or by permissions for
 // the user nobody (tests run as root, for whom permissions alone would pass vacuously).
@@ -76,6 +76,29 @@ class Mount {
   bool ok_ = false;
   int error_ = 0;
 };
+
+TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
+  const auto dir = fs::temp_directory_path() / ("graspsim_atomic_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "grasps.json").string();
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, "second version");
+  EXPECT_EQ(ReadWholeFile(path), "second version");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+  EXPECT_THAT([&] { WriteFileAtomically((dir / "missing" / "x.json").string(), "x"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("missing/x.json: cannot write")));
+  EXPECT_EQ(ReadWholeFile(path), "second version") << "a failed write leaves the old file";
+  fs::remove_all(dir);
+}
+
+TEST(ReadWholeFile, NamesAFileItCannotOpen) {
+  EXPECT_THAT([] { ReadWholeFile("/nonexistent/graspsim/x.json"); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("/nonexistent/graspsim/x.json: cannot open the file for reading")));
+}
 
 const std::string kOld = "the previous grasps.json\n";
 const std::string kBig(1 << 20, 'x');  // 1 MiB: more than the 64 KiB disk holds
