@@ -50,6 +50,16 @@ std::string Num(double v) {
   return s.str();
 }
 
+// The JSON document of a file; any nlohmann exception (a syntax error, and out_of_range for a
+// number too large for a double, "1E400") becomes InputError naming the file.
+json ParseDocument(const std::string& text, const std::string& name) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(name + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
 // JSON reading with messages that name the element
 struct Reader {
   const std::string& file;
@@ -237,13 +247,7 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
 
 std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
                                          const std::string& name_for_messages) {
-  json doc;
-  try {
-    doc = json::parse(json_text);
-  } catch (const json::exception& e) {
-    // parse_error, and out_of_range for a number too large for a double ("1E400")
-    throw InputError(name_for_messages + ": not valid JSON (" + e.what() + ")");
-  }
+  const json doc = ParseDocument(json_text, name_for_messages);
   const Reader r{name_for_messages};
   const json& list = r.Field(doc, "document", "grasps");
   if (!list.is_array()) r.Fail("grasps", "an array", list);
@@ -322,18 +326,6 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
   }
   return out;
 }
-
-namespace {
-
-json ParseDocument(const std::string& text, const std::string& name) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(name + ": not valid JSON (" + e.what() + ")");
-  }
-}
-
-}  // namespace
 
 PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages) {
   const json doc = ParseDocument(json_text, name_for_messages);

@@ -1,5 +1,6 @@
-// Every grasps.json the grasps fuzzer (tests/fuzz/grasps_fuzz.cpp) found trouble with, saved in
-// tests/fuzz/regressions/grasps/, is refused with an InputError naming the file.
+// Every JSON file the grasps and quality fuzzers (tests/fuzz/grasps_fuzz.cpp, quality_fuzz.cpp)
+// found trouble with, saved in tests/fuzz/regressions/grasps/, is refused with an InputError
+// naming the file by ParseGraspsJson and ParseQualityInput.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -31,15 +32,22 @@ TEST(GraspsFuzzRegressions, EachIsRefusedWithItsNameAndTheReasonFound) {
     std::ifstream in(e.path(), std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    std::string message;
+    // both JSON readers of the library share the document parser: each must refuse it alike
+    std::string grasps, quality;
     try {
       ParseGraspsJson(text.str(), name);
     } catch (const InputError& error) {
-      message = error.what();
+      grasps = error.what();
+    }
+    try {
+      ParseQualityInput(text.str(), name);
+    } catch (const InputError& error) {
+      quality = error.what();
     }
     const auto it = reasons.find(name);
     ASSERT_NE(it, reasons.end()) << "add the finding's reason to this test";
-    EXPECT_THAT(message, ::testing::StartsWith(it->second));
+    EXPECT_THAT(grasps, ::testing::StartsWith(it->second));
+    EXPECT_THAT(quality, ::testing::StartsWith(it->second));
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(reasons.size()));
