@@ -102,14 +102,6 @@ std::string Located(const std::string& file, int line, const std::string& what) 
   Fail(ctx, v.line, v.path + ": expected " + expected + " (was " + Describe(v.node) + ")");
 }
 
-std::string Normalised(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == ' ' || c == '_' || c == '-') continue;
-    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return out;
-}
 
 /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 int EditDistance(const std::string& a, const std::string& b) {
@@ -132,11 +124,11 @@ int EditDistance(const std::string& a, const std::string& b) {
 /// The closest candidate to `word` (case, spaces, '_' and '-' ignored), or "" when none is
 /// close: within an edit distance of about a third of its length, or starting with `word`.
 std::string Suggest(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string w = Normalised(word);
+  const std::string w = hand::NormalisedName(word);
   std::string best;
   int best_distance = std::numeric_limits<int>::max();
   for (const std::string& c : candidates) {
-    const std::string n = Normalised(c);
+    const std::string n = hand::NormalisedName(c);
     int d = EditDistance(w, n);
     const int limit = std::clamp(static_cast<int>(n.size()) / 3, 1, 3);
     if (d > limit && !(w.size() >= 3 && n.rfind(w, 0) == 0)) continue;
@@ -463,7 +455,7 @@ std::vector<ObstacleSpec> ReadObstacles(const Context& ctx, const Value& v) {
     o.line = item.line;
     std::tie(o.mesh, o.mesh_scale) = ReadMesh(ctx, s);
     o.name = s.Has("name") ? String(ctx, *s.Get("name")) : fs::path(o.mesh).stem().string();
-    if (auto p = s.Get("pose")) o.X_WO = ReadPose(ctx, *p);
+    if (auto p = s.Get("pose")) o.X_WB = ReadPose(ctx, *p);
     if (names.count(o.name)) {
       Fail(ctx, s.Has("name") ? s.KeyLine("name") : item.line,
            item.path + ": duplicate obstacle name \"" + o.name + "\" (first used on line " +
@@ -661,7 +653,7 @@ QualitySpec ReadQuality(const Context& ctx, const Value& v, const std::optional<
     if (x->node.IsScalar()) {
       if (x->node.Scalar() != "com") Expected(ctx, *x, "\"com\" or a point [x, y, z] in the part frame");
     } else {
-      q.p_PO = Point(ctx, *x);
+      q.p_PT = Point(ctx, *x);
     }
   }
   return q;
