@@ -159,6 +159,20 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
                        const std::string& view = "", int width = 0, int height = 0,
                        int supersample = 0);
 
+// ---- warnings (planner/app/warnings.cpp) -------------------------------------------------------
+
+/// The size of a checked part or mesh against the hand (planner::CheckPartScale): a warning
+/// naming the likely unit when it is under 1/20 or over 20 hand lengths; nothing when plausible,
+/// not read, or an obstacle. `unit_setting` names what set its unit ("mesh_units", "--units").
+std::optional<std::string> MeshScaleWarning(const MeshCheck& check, double hand_length_m,
+                                            const std::string& unit_setting);
+
+/// What looks wrong in a scene but does not stop planning, one line each: a part implausibly
+/// small or large for the scene's hand (naming the likely unit) and an approach point more than
+/// half a hand length off the part (planner::ApproachPointWarning). Call before PlanScene; the
+/// CLI's --strict makes each an error.
+std::vector<std::string> PlanWarnings(const planner::SceneSpec& scene, const SceneMeshes& meshes);
+
 // ---- shake ------------------------------------------------------------------------------------
 
 /// A grasps.json with its scene, read back for the shake test.

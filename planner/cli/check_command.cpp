@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hand/hand_model.h"
 #include "planner/app/app.h"
 #include "planner/cli/commands.h"
 #include "planner/scene/scene.h"
@@ -35,6 +36,7 @@ struct CheckOptions {
   std::string input;
   bool json = false;
   std::string units;
+  bool strict = false;
 };
 
 // Prints a read error (JSON on stdout when asked, the message on stderr) and exits with 2.
@@ -51,6 +53,8 @@ struct CheckOptions {
 
 void RunCheck(const CheckOptions& o) {
   std::vector<app::MeshCheck> checks;
+  double hand_length = hand::HandSize{}.length_m;  // a mesh alone: the built-in hand's
+  std::string unit_setting = "--units";
   json head;
   std::string title;
   if (IsSceneFile(o.input)) {
@@ -73,6 +77,8 @@ void RunCheck(const CheckOptions& o) {
             ", " + std::to_string(scene.obstacles.size()) +
             (scene.obstacles.size() == 1 ? " obstacle)" : " obstacles)");
     checks = app::CheckSceneMeshes(scene);
+    hand_length = app::SceneHand(scene).size().length_m;
+    unit_setting = "mesh_units";
   } else {
     double scale = 1;
     const std::string unit = o.units.empty() ? "m" : o.units;
@@ -87,17 +93,29 @@ void RunCheck(const CheckOptions& o) {
   const bool read_all = std::all_of(checks.begin(), checks.end(), read);
   const bool usable = std::all_of(checks.begin(), checks.end(),
                                   [](const app::MeshCheck& c) { return c.usable(); });
+  // the part's size against the hand: a warning, or with --strict an error
+  std::vector<std::string> scale_warnings(checks.size());
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    scale_warnings[i] = app::MeshScaleWarning(checks[i], hand_length, unit_setting).value_or("");
+  }
+  const bool implausible = std::any_of(scale_warnings.begin(), scale_warnings.end(),
+                                       [](const std::string& w) { return !w.empty(); });
   // each message once: in the JSON report, or on stderr beside the text report
   if (o.json) {
     json j;
     if (head.is_null()) {
       j = json::parse(app::MeshCheckJson(checks.front()));
       j["kind"] = "mesh";
+      if (!scale_warnings.front().empty()) j["scale_warning"] = scale_warnings.front();
     } else {
       j = head;
       j["usable"] = usable;
       j["meshes"] = json::array();
-      for (const app::MeshCheck& c : checks) j["meshes"].push_back(json::parse(app::MeshCheckJson(c)));
+      for (std::size_t i = 0; i < checks.size(); ++i) {
+        json m = json::parse(app::MeshCheckJson(checks[i]));
+        if (!scale_warnings[i].empty()) m["scale_warning"] = scale_warnings[i];
+        j["meshes"].push_back(m);
+      }
     }
     std::cout << j.dump(2) << "\n";
   } else {
@@ -112,7 +130,12 @@ void RunCheck(const CheckOptions& o) {
       }
     }
   }
-  if (!read_all) throw Exit{kExitBadInput};
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    if (scale_warnings[i].empty()) continue;
+    std::cerr << "graspsim: " << (o.strict ? "error: " : "warning: ") << checks[i].path << ": "
+              << scale_warnings[i] << (o.strict ? " (--strict)" : "") << "\n";
+  }
+  if (!read_all || (o.strict && implausible)) throw Exit{kExitBadInput};
   if (!usable) throw Exit{kExitUnusable};
 }
 
@@ -130,6 +153,9 @@ void AddCheckCommand(CLI::App& app) {
   cmd->add_option("--units", options->units,
                   "length unit of a mesh file's coordinates: m, cm, mm or inch (default m; "
                   "scene files say their own)");
+  cmd->add_flag("--strict", options->strict,
+                "a part under 1/20 or over 20 times the hand's length is an error (exit 2), not "
+                "a warning");
   cmd->callback([options] { RunCheck(*options); });
 }
 

@@ -31,6 +31,7 @@ struct PlanOptions {
   bool volume = false;
   std::optional<int> top;
   std::optional<int> shake;
+  bool strict = false;
 };
 
 // a one-line bar with the estimated time left, redrawn in place on a terminal
@@ -100,6 +101,10 @@ void RunPlan(const PlanOptions& o) {
   std::vector<std::string> written;
   app::WithThreads(scene.planner.threads, [&] {
     const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
+    for (const std::string& w : app::PlanWarnings(scene, meshes)) {
+      if (o.strict) throw InputError(o.scene + ": " + w + " (--strict)");
+      std::cerr << "graspsim: warning: " << o.scene << ": " << w << "\n";
+    }
     ProgressBar bar(scene.planner.grasps, scene.planner.time_s);
     planned = app::PlanScene(scene, meshes, o.quiet ? planner::PlanProgress{} : std::ref(bar));
     written = app::WritePlanFiles(*planned, out);
@@ -155,6 +160,9 @@ void AddPlanCommand(CLI::App& app) {
       ->check(CLI::IsMember({"epsilon", "volume"}));
   cmd->add_flag("-q,--quiet", options->quiet, "no progress bar");
   cmd->add_flag("--no-png", options->no_png, "write no pictures");
+  cmd->add_flag("--strict", options->strict,
+                "a part implausible for the hand (under 1/20 or over 20 hand lengths, e.g. wrong "
+                "units) or an approach point far off the part is an error (exit 2), not a warning");
   cmd->add_flag("--volume", options->volume,
                 "also compute every grasp's hull volume (always with --rank-by volume, --reference)");
   cmd->add_option("--top", options->top, "how many of the best grasps to picture (default: the scene's output.top)")
