@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/cli/cli_run.h"
 #include "tests/sim/mesh_test_shapes.h"
 
 namespace graspsim {
@@ -18,30 +19,9 @@ using nlohmann::json;
 using sim::testing::TempDir;
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs `graspsim <args>` with stdout and stderr captured.
-CliRun Graspsim(const TempDir& dir, const std::string& args) {
-  const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  const std::string command =
-      std::string("'") + GRASPSIM_BINARY + "' " + args + " > '" + out + "' 2> '" + err + "'";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
+using testing::CliRun;
+using testing::Graspsim;
+using testing::Slurp;
 
 // A 20 x 30 x 50 mm box with every other triangle flipped, as a binary STL in millimetres.
 std::string FlawedBoxStl(const TempDir& dir, bool open = false) {

@@ -18,41 +18,23 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/cli/cli_run.h"
 #include "tests/sim/mesh_test_shapes.h"
+#include "tests/sim/test_support.h"
 
 namespace graspsim {
 namespace {
 
 namespace fs = std::filesystem;
+using sim::testing::Mount;
 using sim::testing::TempDir;
 using ::testing::HasSubstr;
 
 const std::string kCylinder = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/cylinder.yaml";
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs `graspsim <args>` with stdout and stderr captured in files of `logs`.
-CliRun Graspsim(const TempDir& logs, const std::string& args) {
-  const std::string out = logs.File("stdout.txt"), err = logs.File("stderr.txt");
-  const std::string command =
-      std::string("'") + GRASPSIM_BINARY + "' " + args + " > '" + out + "' 2> '" + err + "'";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
-}
+using testing::CliRun;
+using testing::Graspsim;
+using testing::Slurp;
 
 std::vector<std::string> Names(const std::string& folder) {
   std::vector<std::string> names;
@@ -60,25 +42,6 @@ std::vector<std::string> Names(const std::string& folder) {
   std::sort(names.begin(), names.end());
   return names;
 }
-
-// A mount, unmounted on destruction; ok() false when mounting is not permitted here.
-class Mount {
- public:
-  Mount(const std::string& source, const std::string& target, const char* type,
-        unsigned long flags, const char* data)
-      : target_(target), ok_(::mount(source.c_str(), target.c_str(), type, flags, data) == 0),
-        error_(errno) {}
-  ~Mount() {
-    if (ok_) ::umount2(target_.c_str(), MNT_DETACH);
-  }
-  bool ok() const { return ok_; }
-  std::string error() const { return std::strerror(error_); }
-
- private:
-  std::string target_;
-  bool ok_;
-  int error_;
-};
 
 const std::string kPrevious = "{\"previous\": true}\n";
 

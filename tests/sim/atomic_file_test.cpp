@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::InChild;
+using testing::Mount;
 using testing::TempDir;
 
 std::string ReadAll(const std::string& path) {
@@ -55,27 +56,6 @@ std::string WriteError(const std::string& path, const std::string& contents) {
   }
   return "";
 }
-
-// A mount on a folder, unmounted on destruction; ok() false when mounting is not permitted.
-class Mount {
- public:
-  Mount(const std::string& source, const std::string& target, const char* type,
-        unsigned long flags, const char* data)
-      : target_(target) {
-    ok_ = ::mount(source.c_str(), target.c_str(), type, flags, data) == 0;
-    error_ = errno;
-  }
-  ~Mount() {
-    if (ok_) ::umount2(target_.c_str(), MNT_DETACH);
-  }
-  bool ok() const { return ok_; }
-  std::string error() const { return std::strerror(error_); }
-
- private:
-  std::string target_;
-  bool ok_ = false;
-  int error_ = 0;
-};
 
 TEST(WriteFileAtomically, WritesTheWholeTextAndLeavesNoTemporary) {
   const auto dir = fs::temp_directory_path() / ("graspsim_atomic_" + std::to_string(::getpid()));

@@ -1,11 +1,14 @@
 #pragma once
-// Helpers shared by the sim tests: the message of an expected InputError, and running a piece
-// of a test in a child process (for limits, user changes and signals that must not touch the
-// test runner).
+// Helpers shared by the sim and CLI tests: the message of an expected InputError, running a
+// piece of a test in a child process (for limits, user changes and signals that must not touch
+// the test runner), and mounts (a full disk, a read-only folder).
 
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <functional>
 #include <string>
 
@@ -46,5 +49,27 @@ inline std::string InChild(const std::function<std::string()>& body) {
   if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
   return out;
 }
+
+/// A mount (a small tmpfs, a bind mount, a read-only remount), unmounted on destruction; ok()
+/// is false when mounting is not permitted here (the test then skips).
+class Mount {
+ public:
+  Mount(const std::string& source, const std::string& target, const char* type,
+        unsigned long flags, const char* data)
+      : target_(target), ok_(::mount(source.c_str(), target.c_str(), type, flags, data) == 0),
+        error_(errno) {}
+  ~Mount() {
+    if (ok_) ::umount2(target_.c_str(), MNT_DETACH);
+  }
+  Mount(const Mount&) = delete;
+  Mount& operator=(const Mount&) = delete;
+  bool ok() const { return ok_; }
+  std::string error() const { return std::strerror(error_); }
+
+ private:
+  std::string target_;
+  bool ok_;
+  int error_;
+};
 
 }  // namespace graspsim::sim::testing
