@@ -70,7 +70,11 @@ RunInfo SomeRun() {
 TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   std::vector<GraspResult> grasps = {SomeGrasp(0), SomeGrasp(1)};
   grasps[1].rejection = "collides with obstacle wall at path pose 7";
-  grasps[1].shake = ShakeOutcome{true, 0.002, 0.01, std::nullopt};
+  ShakeOutcome held;
+  held.passed = true;
+  held.slip_m = 0.002;
+  held.slip_angle_rad = 0.01;
+  grasps[1].shake = held;
   ShakeOutcome fell;
   fell.slip_m = 0.011;
   fell.slip_angle_rad = 0.05;
