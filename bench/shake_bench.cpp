@@ -43,7 +43,7 @@ struct Setup {
 const Setup& Get() {
   static const Setup setup = [] {
     graspsim::planner::PlanRequest r;
-    r.part_mesh_O = graspsim::planner::testing::Sphere(0.04, 141, 72);
+    r.part_mesh_P = graspsim::planner::testing::Sphere(0.04, 141, 72);
     r.grip = "Spherical Grip";
     r.approach.point_W = Eigen::Vector3d(0.004, 0.003, 0.2);
     r.settings.grasps = 40;
@@ -52,8 +52,8 @@ const Setup& Get() {
     r.quality.torque_scale = 0.04;
     const graspsim::planner::PlanResult plan = graspsim::planner::Plan(r, Hand());
     Setup s;
-    s.triangles = r.part_mesh_O.num_triangles();
-    s.part = graspsim::planner::ShakePartFromMesh(r.part_mesh_O, r.X_WO, r.mass, {}, 1000);
+    s.triangles = r.part_mesh_P.num_triangles();
+    s.part = graspsim::planner::ShakePartFromMesh(r.part_mesh_P, r.X_WP, r.mass, {}, 1000);
     for (const GraspResult& g : plan.grasps)
       if (g.usable() && static_cast<int>(s.grasps.size()) < kGrasps) s.grasps.push_back(g);
     return s;
@@ -145,7 +145,7 @@ int Agreement(int top, int rejected) {
         ++non;
       }
     }
-    const ShakePart part = graspsim::planner::ShakePartFromMesh(r.part_mesh_O, r.X_WO, r.mass, r.p_OCm, 1000);
+    const ShakePart part = graspsim::planner::ShakePartFromMesh(r.part_mesh_P, r.X_WP, r.mass, r.p_PCm, 1000);
     for (int hull : {0, 1}) {
       ShakeParams p;
       p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;

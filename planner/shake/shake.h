@@ -38,12 +38,14 @@ struct ShakePart {
   std::optional<Eigen::Matrix3d> I_Cm_W;
 };
 
-/// Which collision shape and hand model the test uses (see the top of this file).
+/// Which collision shape and hand model the test uses (see the top of this file). The default is
+/// the convex hull: the exact mode keeps every contact on the surface but its joint-driven hand
+/// still creeps round the part in Bullet's solver (README "Shake test"), so it is opt-in.
 enum class ShakeMode { kExactMesh, kConvexHull };
 
 /// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.
 struct ShakeParams {
-  ShakeMode mode = ShakeMode::kExactMesh;
+  ShakeMode mode = ShakeMode::kConvexHull;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
   double oscillation_s = 2.0;     ///< duration of the oscillation phase (0: none)
   double gravity = 9.81;          ///< magnitude (m/s^2)
@@ -53,7 +55,7 @@ struct ShakeParams {
   double slip_angle_rad = 0.17453292519943295;  ///< ... or it turns more than this
   double max_finger_force_n = 30; ///< hull mode: squeeze of each contact link's spring
   double mu = 0.5;                ///< Coulomb friction between hand and part
-  double timestep_s = 1.0 / 240;  ///< fixed step
+  double timestep_s = 1.0 / 480;  ///< fixed step (the hull mode's springs need 1/480 s)
   /// Constraint solver iterations per step (the palm-finger chains with contacts need ~40:
   /// at 20 a squeezed ball creeps round in a fingertip grasp by degrees per 0.1 s).
   int solver_iterations = 40;

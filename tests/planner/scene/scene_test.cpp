@@ -154,7 +154,7 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
       "          max_samples: 50, contact_tolerance_mm: 0.2, reference: yes}",
       "quality: {mu: 0.7, edges: 12, torque_scale: half_bbox, torque_origin: [0, 0, 0.1]}",
       "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40,",
-      "        collision: hull, solver_iterations: 60, grip_safety: 2}",
+      "        collision: exact, solver_iterations: 60, grip_safety: 2}",
       "color: {method: psd, red_mm: 10, blue_mm: 30, cone_deg: 20}",
       "render: {size: [640, 480], view: top, camera: {eye: [1, 0, 1], target: [0, 0, 0]}}",
       "output: {dir: out/demo, top: 4, png: false}",
@@ -190,7 +190,7 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_TRUE(s.shake.enabled);
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
   EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
-  EXPECT_EQ(s.shake.params.mode, ShakeMode::kConvexHull);
+  EXPECT_EQ(s.shake.params.mode, ShakeMode::kExactMesh);
   EXPECT_EQ(s.shake.params.solver_iterations, 60);
   EXPECT_DOUBLE_EQ(s.shake.params.grip_safety, 2.0);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kPointwiseShortestDistance);

@@ -135,17 +135,17 @@ inline PlanRequest ConcaveRequest(const sim::TriangleMesh& mesh, const std::stri
                                   const std::optional<Eigen::Vector3d>& direction_W, double mass,
                                   int samples) {
   PlanRequest r;
-  r.part_mesh_O = mesh;
+  r.part_mesh_P = mesh;
   r.grip = grip;
   r.approach.point_W = point_W;
   r.approach.direction_W = direction_W;
   r.settings.grasps = samples;
   r.settings.threads = 2;
   r.mass = mass;
-  r.p_OCm = sim::ComputeMassProperties(mesh, true).center_of_mass;
-  r.quality.torque_origin = r.p_OCm;
+  r.p_PCm = sim::ComputeMassProperties(mesh, true).center_of_mass;
+  r.quality.torque_origin = r.p_PCm;
   double r_max = 0;
-  for (const Eigen::Vector3d& v : mesh.vertices) r_max = std::max(r_max, (v - r.p_OCm).norm());
+  for (const Eigen::Vector3d& v : mesh.vertices) r_max = std::max(r_max, (v - r.p_PCm).norm());
   r.quality.torque_scale = r_max;
   return r;
 }

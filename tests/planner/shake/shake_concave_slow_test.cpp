@@ -48,8 +48,10 @@ TEST(ShakeConcaveParts, ExactMeshKeepsEveryPlannedContactOnTheSurfaceWhereTheHul
     for (const GraspResult& g : plan.grasps)
       if (g.usable() && best.size() < 3) best.push_back(g);
     ASSERT_FALSE(best.empty()) << c.name << ": no usable grasp";
-    const ShakePart part = ShakePartFromMesh(r.part_mesh_O, r.X_WO, r.mass, r.p_OCm, 1000);
+    const ShakePart part = ShakePartFromMesh(r.part_mesh_P, r.X_WP, r.mass, r.p_PCm, 1000);
     ShakeParams exact;
+    exact.mode = ShakeMode::kExactMesh;
+    exact.timestep_s = 1.0 / 240;
     exact.oscillation_s = 0.2;  // the offset is measured once per grasp, before any step
     exact.duration_s = 0.1;
     ShakeParams hull = exact;

@@ -82,6 +82,8 @@ ShakePart BoxPart(double mass) {
 
 ShakeParams FastParams(double mu) {
   ShakeParams p;
+  p.mode = ShakeMode::kExactMesh;
+  p.timestep_s = 1.0 / 240;
   p.mu = mu;
   p.duration_s = 0.3;
   p.oscillation_s = 0.5;
