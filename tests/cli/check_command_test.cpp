@@ -91,7 +91,7 @@ TEST(CheckCommand, RefusesAnUnreadableFileWithItsNameAndExitCodeTwo) {
   const std::string file = dir.Write("broken.stl", "solid nothing here\nthis is not STL\n");
   const CliRun text = Graspsim(dir, "check '" + file + "'");
   EXPECT_EQ(text.code, 2);
-  EXPECT_THAT(text.err, HasSubstr(file + ": cannot read mesh"));
+  EXPECT_THAT(text.err, HasSubstr(file + ":2: ASCII STL file: "));
   const CliRun js = Graspsim(dir, "check '" + file + "' --json");
   EXPECT_EQ(js.code, 2);
   const json j = json::parse(js.out);
