@@ -8,6 +8,8 @@ endif()
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# the `graspsim` Python module (python/), built when Debian's Python and pybind11 are found
+option(GRASPSIM_BUILD_PYTHON "Build the graspsim Python module when Python and pybind11 are found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -58,4 +60,8 @@ endif()
 if(GRASPSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# after tests/: its pytest suite is registered with ctest when the tests are built
+if(GRASPSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

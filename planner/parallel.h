@@ -28,6 +28,8 @@ struct MapSettings {
   /// called from the calling thread about every `progress_period_s` with (done, elapsed s)
   std::function<void(int, double)> progress;
   double progress_period_s = 0.1;
+  /// when set, stop handing out indices once it reads true (checked with the time budget)
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Runs f(state, i) for i = 0, 1, ... on settings.threads threads, each with its own state from
@@ -56,6 +58,7 @@ std::vector<Result> DeterministicMap(const MapSettings& settings,
       State state = make_state();
       while (!stop.load()) {
         if (settings.time_budget_s && elapsed() >= *settings.time_budget_s) break;
+        if (settings.cancel && settings.cancel->load()) break;
         const int i = next.fetch_add(1);
         if (i >= settings.max_count) break;
         per_thread[t].emplace_back(i, f(state, i));

@@ -226,6 +226,7 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
   map.time_budget_s = s.time_s;
   map.threads = s.threads;
   map.progress = progress;
+  map.cancel = s.cancel;
   const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
   const std::function<GraspResult(Planner::Worker&, int)> run =
       [&](Planner::Worker& w, int i) { return planner.RunSample(w, i); };

@@ -22,6 +22,7 @@
 //   | C      | point: a contact on the part surface (p_WC)                                      |
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -65,6 +66,9 @@ struct PlanSettings {
   /// m: the GCP starts this far before the snapped point along the approach line (farther when
   /// the open hand would otherwise reach the part)
   double standoff = 0.05;
+  /// When set, the run stops starting samples once it reads true and returns the samples done
+  /// so far (a prefix 0..k-1, as under a time budget); not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct PlanRequest {

@@ -159,6 +159,13 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
                        const std::string& view = "", int width = 0, int height = 0,
                        int supersample = 0);
 
+/// Draws one planned grasp of the scene as the plan's pictures do (planner::RenderGrasp: part,
+/// see-through obstacles, the hand at the grasp, contacts and friction cones). view, size and
+/// supersample as RenderScene. Throws InputError as ScenePlanRequest or for an unknown view.
+sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                            const planner::GraspResult& grasp, const std::string& view = "",
+                            int width = 0, int height = 0, int supersample = 0);
+
 // ---- shake ------------------------------------------------------------------------------------
 
 /// A grasps.json with its scene, read back for the shake test.

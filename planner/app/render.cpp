@@ -1,6 +1,7 @@
 // graspsim render: the scene as the planner sees it before it starts (part, see-through
 // obstacles, the approach arrow at the snapped point, the open hand where its approach starts).
 #include "planner/app/app.h"
+#include "planner/render/grasp_render.h"
 #include "planner/render/hand_render.h"
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
@@ -85,6 +86,24 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
   }
   out.image = renderer.Render(all, camera);
   return out;
+}
+
+sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                            const planner::GraspResult& grasp, const std::string& view_name,
+                            int width, int height, int supersample) {
+  if (width <= 0 || height <= 0) {
+    width = scene.render.width;
+    height = scene.render.height;
+  }
+  if (supersample <= 0) supersample = scene.render.supersample;
+  const sim::View view = view_name.empty() ? scene.render.view : sim::ParseView(view_name);
+  const hand::HandModel hand = SceneHand(scene);
+  const planner::PlanRequest request = ScenePlanRequest(scene, meshes, hand);
+  // the approach as the planner resolved it for this request (the direction the pictures face)
+  const planner::ApproachLine line =
+      planner::ResolveApproach(request.approach, request.part_mesh_P, request.X_WP);
+  sim::Renderer renderer(width, height, supersample);
+  return planner::RenderGrasp(renderer, request, hand, grasp, view, line.d_W);
 }
 
 }  // namespace graspsim::app
