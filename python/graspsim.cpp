@@ -139,7 +139,7 @@ py::array_t<double> Joints(const PlanOutcome& r) {
 template <class T, class F>
 py::array_t<T> Flags(const PlanOutcome& r, F value) {
   py::array_t<T> out(static_cast<py::ssize_t>(r.grasps().size()));
-  auto a = out.mutable_unchecked<1>();
+  auto a = out.template mutable_unchecked<1>();
   for (std::size_t i = 0; i < r.grasps().size(); ++i) a(i) = value(r.grasps()[i]);
   return out;
 }
@@ -308,7 +308,7 @@ py::dict Quality(const py::object& contacts, double mu, int edges, const Vector3
 
 std::vector<planner::GraspResult> Shake(const ScenePtr& scene, const py::object& grasps,
                                         std::optional<int> top, std::optional<int> threads) {
-  const planner::SceneSpec& spec = scene->spec();
+  const planner::SceneSpec spec = scene->spec();  // copied with the GIL held
   std::vector<planner::GraspResult> list;
   std::optional<Isometry3d> X_WP;
   if (py::isinstance<PlanOutcome>(grasps)) {
@@ -345,11 +345,12 @@ py::dict Color(const ScenePtr& scene, const std::optional<std::string>& method,
                std::optional<int> threads) {
   std::optional<sim::FeasibilityMethod> m;
   if (method) m = sim::ParseFeasibilityMethod(*method);
+  const planner::SceneSpec spec = scene->spec();  // copied with the GIL held
   app::ColorResult color;
   {
     py::gil_scoped_release release;
-    app::WithThreads(threads ? *threads : scene->spec().planner.threads, [&] {
-      color = app::ColorScene(scene->spec(), *scene->Meshes(), m);
+    app::WithThreads(threads ? *threads : spec.planner.threads, [&] {
+      color = app::ColorScene(spec, *scene->Meshes(), m);
     });
   }
   py::array_t<std::int32_t> triangles({static_cast<py::ssize_t>(color.part_P.triangles.size()), py::ssize_t{3}});
@@ -390,13 +391,14 @@ py::array_t<std::uint8_t> Render(const ScenePtr& scene, const std::optional<plan
   if (size && (width <= 0 || height <= 0))
     throw InputError("render: size must be (width, height) > 0 (was (" + std::to_string(width) +
                      ", " + std::to_string(height) + "))");
+  const planner::SceneSpec spec = scene->spec();  // copied with the GIL held
   sim::Image image;
   {
     py::gil_scoped_release release;
-    app::WithThreads(threads ? *threads : scene->spec().planner.threads, [&] {
+    app::WithThreads(threads ? *threads : spec.planner.threads, [&] {
       const std::shared_ptr<const app::SceneMeshes> meshes = scene->Meshes();
-      image = grasp ? app::RenderSceneGrasp(scene->spec(), *meshes, *grasp, view, width, height, supersample)
-                    : app::RenderScene(scene->spec(), *meshes, view, width, height, supersample).image;
+      image = grasp ? app::RenderSceneGrasp(spec, *meshes, *grasp, view, width, height, supersample)
+                    : app::RenderScene(spec, *meshes, view, width, height, supersample).image;
     });
   }
   return ImageArray(image);
@@ -574,10 +576,15 @@ void Bind(py::module_& m) {
       .def_property_readonly("contacts", &ContactTable,
                              "every contact, one row each: dict of grasp (row index, int64), id "
                              "(int64), position (K x 3), normal (K x 3), link (list of str)")
-      .def("write", [](const PlanOutcome& r, const std::string& dir) {
+      .def("write", [](const PlanOutcome& r, const std::string& dir, bool pictures) {
         py::gil_scoped_release release;
-        return app::WritePlanFiles(*r.plan, dir);
-      }, py::arg("dir"), "Writes grasps.json, grasps.csv and pictures as `graspsim plan` does; returns the paths.")
+        if (pictures || !r.plan->scene.output.png) return app::WritePlanFiles(*r.plan, dir);
+        app::PlannedScene plan = *r.plan;
+        plan.scene.output.png = false;
+        return app::WritePlanFiles(plan, dir);
+      }, py::arg("dir"), py::arg("pictures") = true,
+      "Writes grasps.json, grasps.csv (output.csv) and, with pictures and the scene's output.png,\n"
+      "the pictures of the best grasps into dir, as `graspsim plan` does; returns the paths.")
       .def("__len__", [](const PlanOutcome& r) { return r.grasps().size(); })
       .def("__repr__", [](const PlanOutcome& r) {
         return "<graspsim.PlanResult " + std::to_string(r.grasps().size()) + " grasps, " +

@@ -65,11 +65,12 @@ def test_plan_gives_the_grasps_of_the_cli_grasps_json(planned, cli_plan):
 
 
 def test_write_gives_the_cli_file_apart_from_the_thread_count(planned, cli_plan, tmp_path):
-    written = planned.write(str(tmp_path))
+    written = planned.write(str(tmp_path), pictures=False)
     assert written[0] == str(tmp_path / "grasps.json")
     doc = json.loads((tmp_path / "grasps.json").read_text())
     for key in ("grasps", "summary", "approach", "part_pose"):
         assert doc[key] == cli_plan[key], key
+    assert not list(tmp_path.glob("*.png"))
 
 
 # ---- numpy views -------------------------------------------------------------------------------
