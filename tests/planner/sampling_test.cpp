@@ -92,6 +92,31 @@ TEST(DeterministicMap, GivesEachThreadItsOwnStateAndReportsProgress) {
   EXPECT_LE(total, 2);
 }
 
+TEST(DeterministicMap, StopsHandingOutIndicesOnceCancelled) {
+  // one thread: sample 10 raises the flag, so 0..10 are done and nothing after
+  std::atomic<bool> cancel{false};
+  const std::function<int()> make = [] { return 0; };
+  // samples after 10 wait for the flag, so none ends before it is raised
+  const std::function<int(int&, int)> f = [&](int&, int i) {
+    if (i == 10) cancel.store(true);
+    while (i > 10 && !cancel.load()) std::this_thread::yield();
+    return i;
+  };
+  MapSettings s;
+  s.max_count = 1000;
+  s.cancel = &cancel;
+  const auto r = DeterministicMap(s, make, f);
+  ASSERT_EQ(r.size(), 11u);
+  for (int i = 0; i <= 10; ++i) EXPECT_EQ(r[i], i);
+  // three threads: a prefix; each of the other two threads ends at most one more sample
+  cancel.store(false);
+  s.threads = 3;
+  const auto p = DeterministicMap(s, make, f);
+  ASSERT_GE(p.size(), 11u);
+  EXPECT_LE(p.size(), 13u);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p[i], static_cast<int>(i));
+}
+
 TEST(DeterministicMap, RethrowsTheFirstErrorOfAWorker) {
   const std::function<int()> make = [] { return 0; };
   const std::function<int(int&, int)> f = [](int&, int i) {
