@@ -95,10 +95,6 @@ Eigen::Matrix<double, 7, 1> PoseRow(const planner::GraspResult& g) {
   return row;
 }
 
-py::object Optional(const std::optional<double>& v) {
-  return v ? py::object(py::float_(*v)) : py::object(py::none());
-}
-
 // A plan's result: the planned scene (request, hand, ranked grasps, summary) and whether it was
 // interrupted.
 struct PlanOutcome {
