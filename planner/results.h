@@ -10,18 +10,38 @@
 #include <string>
 #include <vector>
 
-#include "planner/quality/contact.h"
+#include "planner/natural.h"
 #include "planner/plan_request.h"
+#include "planner/quality/contact.h"
 #include "planner/quality/quality.h"
 
 namespace graspsim::planner {
 
-/// Outcome of the dynamic shake test of one grasp (filled by `graspsim shake`).
+/// Outcome of the dynamic shake test of one grasp (planner/shake), with the reason.
 struct ShakeOutcome {
   bool passed = false;
   double slip_m = 0;               ///< largest displacement of the part relative to the palm
   double slip_angle_rad = 0;       ///< largest rotation of the part relative to the palm
   std::optional<double> time_to_fall_s;  ///< when it fell; unset = held throughout
+  /// One line: "held (largest slip 1.2 mm, 0.8 deg)", "ejected while squeezing before gravity
+  /// along palm +x (slip along palm -y) at 0.004 s", "slipped under gravity along palm -y at
+  /// 1.31 s", "rotated 12 deg during the oscillation at 6.2 s".
+  std::string verdict;
+  /// Phase of the failure ("+x", "-x", "+y", "-y", "+z", "-z", "oscillate"; "" when it held)
+  /// and whether it failed while squeezing (before gravity acted).
+  std::string failed_phase;
+  bool while_squeezing = false;
+  /// Unit direction of the part's slip relative to the palm at the failure (palm frame H);
+  /// zero when it held.
+  Eigen::Vector3d slip_direction_H = Eigen::Vector3d::Zero();
+  int contacts_planned = 0;        ///< contact links of the grasp
+  int contacts_touching_at_end = 0;  ///< of those, still touching the part at the end
+  /// Largest distance (m) of a planned contact from the surface the shake collides with (the
+  /// exact mesh: ~0; the convex hull: how far inside it the contact lies).
+  double max_contact_offset_m = 0;
+  std::string collision_shape;     ///< "exact mesh" or "convex hull"
+  double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N)
+  double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
 };
 
 /// One sample of the planner: the hand's final pose and joints, its contacts and quality.
@@ -43,6 +63,12 @@ struct GraspResult {
   /// <name>", "collides with obstacle <name> at path pose 7"); empty for a usable grasp.
   std::string rejection;
   double approach_distance = 0;    ///< how far the hand moved along the approach (m)
+  /// m: distance from the palm links to the part at the grasp (capped at 5 cm)
+  double palm_gap = 0;
+  std::optional<Naturalness> natural;  ///< human-likeness (usable grasps)
+  std::optional<TaskQuality> task;     ///< task qualities (usable grasps)
+  int group = 0;                   ///< distinct-grasp group, 1-based (0: not usable, not grouped)
+  int group_size = 0;              ///< grasps in that group
   std::optional<ShakeOutcome> shake;
 
   bool usable() const { return rejection.empty(); }
@@ -57,12 +83,24 @@ struct PlanSummary {
   std::map<std::string, int> rejections;  ///< reason (without details after ':') -> count
   std::optional<double> best_epsilon;     ///< of the usable grasps
   std::optional<double> best_volume;
+  int groups = 0;                         ///< distinct groups of usable grasps
+  /// Set when planning stopped early because the approach cannot work: what happened and what
+  /// to change.
+  std::string diagnosis;
   double seconds = 0;
   double grasps_per_second() const { return seconds > 0 ? samples / seconds : 0; }
 };
 
-/// Usable grasps first, by epsilon (or volume) descending, then the rejected ones by the same
-/// measure; ties broken by id. Stable and independent of the input order.
+/// The value rank_by orders by: epsilon, volume, natural score (0 when unset), or the task
+/// quality (wrench scale when set, else gravity load; 0 when unset).
+double RankValue(const GraspResult& g, RankBy rank_by);
+
+/// "epsilon", "volume", "natural", "task" <-> RankBy; throws InputError naming the bad value.
+RankBy ParseRankBy(const std::string& name);
+std::string ToString(RankBy rank_by);
+
+/// Usable grasps first, by RankValue descending, then by epsilon, then the rejected ones by the
+/// same measures; ties broken by id. Stable and independent of the input order.
 void RankGrasps(std::vector<GraspResult>& grasps, RankBy rank_by);
 
 /// Counts over the grasps (seconds filled by the caller).
@@ -70,6 +108,10 @@ PlanSummary Summarize(const std::vector<GraspResult>& grasps);
 
 /// The summary as the CLI prints it (several lines, each ending in '\n').
 std::string FormatSummary(const PlanSummary& summary);
+
+/// The best grasp of each of the first n groups of a ranked, grouped list (planner/grouping.h),
+/// one line each: "#k id I group of N eps E natural S palm G mm task T"; empty without groups.
+std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n);
 
 /// What grasps.json records about the run besides the grasps.
 struct RunInfo {

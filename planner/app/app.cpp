@@ -32,7 +32,10 @@ std::string UnitNameForScale(double scale) {
 // Throws the check's error (or its unusability) as an InputError naming the file and, for an
 // obstacle, the scene line that names it.
 void RequireUsable(const MeshCheck& check, const planner::SceneSpec& scene, int line) {
-  if (!check.prepared) throw InputError(check.error);
+  if (!check.prepared) {
+    if (line > 0) throw InputError(scene.file, line, check.role + " '" + check.name + "': " + check.error);
+    throw InputError(check.error);
+  }
   if (!check.prepared->report.usable()) {
     const std::string what = check.path + ": the " + check.role +
                              " mesh is not usable (no triangle with area is left after repair, "
@@ -208,6 +211,8 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
   p_WV.reserve(r.part_mesh_P.vertices.size());
   for (const Vector3d& v : r.part_mesh_P.vertices) p_WV.push_back(r.X_WP * v);
   r.quality.torque_scale = planner::TorqueScale(p_WV, r.quality.torque_origin, q.torque_scale);
+  for (const planner::TaskWrench& w : q.task_wrenches_P)
+    r.task_wrenches.push_back({r.X_WP.linear() * w.f_W, r.X_WP.linear() * w.tau_W});
   return r;
 }
 

@@ -92,6 +92,38 @@ TEST(SceneDefaults, AMinimalSceneHasTheDocumentedDefaults) {
   EXPECT_TRUE(s.output.png);
 }
 
+TEST(SceneValues, ChoosingAGraspKeysAreReadIntoThePlannerAndQualitySettings) {
+  const SceneSpec s = Parse(Lines({
+      kPart, "units: mm",
+      "planner: {rank_by: natural, approach: first_contact, roll_sampling: uniform,",
+      "          group_distance_mm: 25, diagnose_after: 0}",
+      "quality: {task_wrenches: [{force_n: [0, 0, -20]}, {torque_nm: [0.5, 0, 0]}]}"}));
+  EXPECT_EQ(s.planner.rank_by, RankBy::kNatural);
+  EXPECT_EQ(s.planner.approach_mode, ApproachMode::kFirstContact);
+  EXPECT_FALSE(s.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(s.planner.group_distance, 0.025);
+  EXPECT_EQ(s.planner.diagnose_after, 0);
+  ASSERT_EQ(s.quality.task_wrenches_P.size(), 2u);
+  EXPECT_EQ(s.quality.task_wrenches_P[0].f_W, Eigen::Vector3d(0, 0, -20)) << "newtons, not scene units";
+  EXPECT_EQ(s.quality.task_wrenches_P[1].tau_W, Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_EQ(Parse(Lines({kPart, "planner: {rank_by: task}"})).planner.rank_by, RankBy::kTask);
+  const SceneSpec d = Parse(kPart);
+  EXPECT_EQ(d.planner.approach_mode, ApproachMode::kSeatPalm);
+  EXPECT_TRUE(d.planner.sample_near_good_rolls);
+  EXPECT_DOUBLE_EQ(d.planner.group_distance, 0.04);
+  EXPECT_EQ(d.planner.diagnose_after, 500);
+}
+
+TEST(SceneErrors, AZeroTaskWrenchIsAnErrorAtItsLine) {
+  try {
+    Parse(Lines({kPart, "quality:", "  task_wrenches:", "    - {force_n: [0, 0, 0]}"}));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith("t.yaml:4:"));
+    EXPECT_THAT(e.what(), HasSubstr("a non-zero force_n or torque_nm"));
+  }
+}
+
 TEST(SceneDefaults, PartFrictionIsTheDefaultMuAndQualityMuOverridesIt) {
   EXPECT_DOUBLE_EQ(Parse(Lines({"part: {mesh: meshes/cylinder.stl, friction: 0.8}"})).quality.mu,
                    0.8);
@@ -121,7 +153,8 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
       "planner: {seed: 18446744073709551615, time_s: 2.5, threads: 3, rank_by: volume,",
       "          max_samples: 50, contact_tolerance_mm: 0.2, reference: yes}",
       "quality: {mu: 0.7, edges: 12, torque_scale: half_bbox, torque_origin: [0, 0, 0.1]}",
-      "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40}",
+      "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40,",
+      "        collision: hull, solver_iterations: 60, grip_safety: 2}",
       "color: {method: psd, red_mm: 10, blue_mm: 30, cone_deg: 20}",
       "render: {size: [640, 480], view: top, camera: {eye: [1, 0, 1], target: [0, 0, 0]}}",
       "output: {dir: out/demo, top: 4, png: false}",
@@ -157,6 +190,9 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_TRUE(s.shake.enabled);
   EXPECT_DOUBLE_EQ(s.shake.params.slip_m, 0.005);
   EXPECT_NEAR(s.shake.params.slip_angle_rad, 20 * kPi / 180, 1e-12);
+  EXPECT_EQ(s.shake.params.mode, ShakeMode::kConvexHull);
+  EXPECT_EQ(s.shake.params.solver_iterations, 60);
+  EXPECT_DOUBLE_EQ(s.shake.params.grip_safety, 2.0);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kPointwiseShortestDistance);
   EXPECT_DOUBLE_EQ(s.color.red, 0.01);
   EXPECT_NEAR(s.color.params.cone_half_angle, 20 * kPi / 180, 1e-12);
@@ -398,10 +434,12 @@ TEST(SceneErrors, WrongTypeNamesTheKeyTheLineAndTheValue) {
             "item)");
   EXPECT_EQ(ErrorOf(Lines({kPart, "shake: {enabled: maybe}"})),
             "t.yaml:2: shake.enabled: expected true or false (was \"maybe\")");
+  EXPECT_EQ(ErrorOf(Lines({kPart, "shake: {grip_safety: 0.5}"})),
+            "t.yaml:2: shake.grip_safety: expected a factor in [1, 20] (was \"0.5\")");
   EXPECT_EQ(ErrorOf(Lines({kPart, "planner: 5"})),
             "t.yaml:2: planner: expected a mapping with keys seed, time_s, grasps, threads, "
-            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm or "
-            "reference (was \"5\")");
+            "rank_by, max_samples, contact_tolerance_mm, approach_step_mm, standoff_mm, "
+            "reference, approach, group_distance_mm, diagnose_after or roll_sampling (was \"5\")");
 }
 
 TEST(SceneErrors, LongValuesAreCutShortInMessages) {
