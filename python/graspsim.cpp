@@ -521,6 +521,22 @@ void Bind(py::module_& m) {
       .def_readonly("rejection", &planner::GraspResult::rejection, "why the grasp is unusable; '' when usable")
       .def_readonly("approach_distance", &planner::GraspResult::approach_distance, "how far the hand moved along the approach (m)")
       .def_readonly("shake", &planner::GraspResult::shake, "ShakeOutcome when shaken, else None")
+      .def_readonly("palm_gap", &planner::GraspResult::palm_gap)
+      .def_readonly("group", &planner::GraspResult::group, "distinct-grasp group, 1-based (0: not grouped)")
+      .def_readonly("group_size", &planner::GraspResult::group_size)
+      .def_property_readonly("natural", [](const planner::GraspResult& g) -> py::object {
+            if (!g.natural) return py::none();
+            const planner::Naturalness& n = *g.natural;
+            return py::dict(py::arg("score") = n.score, py::arg("palm") = n.palm, py::arg("wrap") = n.wrap,
+                            py::arg("opposition") = n.opposition, py::arg("comfort") = n.comfort,
+                            py::arg("closure") = n.closure);
+          }, "human-likeness scores (usable grasps), else None")
+      .def_property_readonly("task", [](const planner::GraspResult& g) -> py::object {
+            if (!g.task) return py::none();
+            return py::dict(py::arg("gravity_load") = g.task->gravity_load,
+                            py::arg("worst_pose") = g.task->worst_pose,
+                            py::arg("wrench_scale") = g.task->wrench_scale);
+          }, "task qualities (where computed), else None")
       .def_property_readonly("mu", [](const planner::GraspResult& g) { return g.quality.mu; })
       .def_property_readonly("edges", [](const planner::GraspResult& g) { return g.quality.edges; })
       .def_property_readonly("torque_origin", [](const planner::GraspResult& g) { return g.quality.torque_origin; }, "p_WT (m)")
@@ -567,6 +583,7 @@ void Bind(py::module_& m) {
         return Column(r, [](const auto& g) { return g.volume_computed ? g.volume : std::nan(""); });
       }, "hull volumes; NaN where not computed")
       .def_property_readonly("roll", [](const PlanOutcome& r) { return Column(r, [](const auto& g) { return g.roll; }); }, "rad")
+      .def_property_readonly("group", [](const PlanOutcome& r) { return Flags<std::int64_t>(r, [](const auto& g) { return g.group; }); }, "distinct-grasp group (0: not grouped)")
       .def_property_readonly("force_closure", [](const PlanOutcome& r) { return Flags<bool>(r, [](const auto& g) { return g.force_closure; }); })
       .def_property_readonly("usable", [](const PlanOutcome& r) { return Flags<bool>(r, [](const auto& g) { return g.usable(); }); })
       .def_property_readonly("contacts", &ContactTable,

@@ -348,3 +348,11 @@ def test_the_readme_shows_the_example_script():
     script = (SOURCE_DIR / "docs" / "examples" / "cem_box_epsilon.py").read_text()
     block = readme.split("```python\n", 1)[1].split("```", 1)[0]
     assert script.endswith(block) and "graspsim.plan" in block
+
+
+def test_group_and_scores_of_the_plan_are_those_of_the_cli(planned, cli_plan):
+    # the choice fields (issue 12) where grasps.json records them
+    records = cli_plan["grasps"]
+    assert "group" in records[0]
+    np.testing.assert_array_equal(planned.group, [r["group"] for r in records])
+    assert [g.group for g in planned.grasps] == [r["group"] for r in records]
