@@ -14,6 +14,8 @@ option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 # GRASPSIM_TSAN=ON (build-tsan/, scripts/build tsan) builds everything with ThreadSanitizer;
 # scripts/test runs the threaded tests there (planner, feasibility, shake).
 option(GRASPSIM_TSAN "Build with ThreadSanitizer" OFF)
+# the `graspsim` Python module (python/), built when Debian's Python and pybind11 are found
+option(GRASPSIM_BUILD_PYTHON "Build the graspsim Python module when Python and pybind11 are found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -83,4 +85,8 @@ endif()
 if(GRASPSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# after tests/: its pytest suite is registered with ctest when the tests are built
+if(GRASPSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -247,6 +247,7 @@ std::vector<GraspResult> SampleInRounds(const Planner& planner, const PlanReques
       if (*map.time_budget_s <= 0) break;
     }
     map.threads = s.threads;
+    map.cancel = s.cancel;
     if (progress) map.progress = [&](int done, double) { progress(offset + done, elapsed()); };
     const std::function<GraspResult(Planner::Worker&, int)> run = [&](Planner::Worker& w, int i) {
       const int index = offset + i;
