@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "hand/kinematics.h"
@@ -28,6 +30,12 @@ double BoundingRadius(const sim::ConvexShape& shape) {
   if (const auto* c = std::get_if<sim::Capsule>(&shape)) return c->radius() + c->half_length();
   const auto& r = std::get<sim::Rss>(shape);
   return r.radius() + std::hypot(r.half_x(), r.half_y());
+}
+
+std::string FormatPoint(const Vector3d& p) {
+  std::ostringstream s;
+  s << std::setprecision(9) << p.x() << ", " << p.y() << ", " << p.z();
+  return s.str();
 }
 
 }  // namespace
@@ -177,7 +185,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   g.quality = req.quality;
   const auto finish = [&](const Isometry3d& X_WH, const VectorXd& q, double t) {
     g.p_WH = X_WH.translation();
-    g.q_WH = Eigen::Quaterniond(X_WH.linear());
+    g.q_WH = Eigen::Quaterniond(X_WH.linear()).normalized();
     g.joints = q;
     g.approach_distance = t;
   };
@@ -208,7 +216,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
 }
 
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
-                const PlanProgress& progress) {
+                const PlanProgress& progress, const PlanControl& control) {
   const PlanSettings& s = request.settings;
   if (!s.grasps && !s.time_s)
     throw InputError("plan: give a number of grasps or a time budget (neither was set)");
@@ -220,20 +228,46 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
     throw InputError("plan: threads must be >= 1 (was " + std::to_string(s.threads) + ")");
   const auto start = std::chrono::steady_clock::now();
   const Planner planner(request, hand);
+  if (control.resume && !(control.resume->approach.p_W - planner.approach().p_W).isZero(1e-9))
+    throw InputError("plan --resume: the approach point is not the earlier run's (was " +
+                     FormatPoint(planner.approach().p_W) + ", expected " +
+                     FormatPoint(control.resume->approach.p_W) + ")");
 
+  // usable grasps are kept, rejected ones counted with a few examples (flat memory)
+  RejectionTally tally(s.rejected_examples);
+  std::vector<GraspResult> kept;
   MapSettings map;
+  if (control.resume) {
+    for (const GraspResult& g : control.resume->grasps)
+      if (g.usable()) kept.push_back(g);
+    std::vector<GraspResult> rejected;
+    for (const GraspResult& g : control.resume->grasps)
+      if (!g.usable()) rejected.push_back(g);
+    tally.Restore(control.resume->summary, rejected);
+    map.first = control.resume->summary.samples;
+  }
   map.max_count = s.grasps ? *s.grasps : s.max_samples;
   map.time_budget_s = s.time_s;
   map.threads = s.threads;
   map.progress = progress;
+  map.cancel = control.cancel;
   const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
-  const std::function<GraspResult(Planner::Worker&, int)> run =
-      [&](Planner::Worker& w, int i) { return planner.RunSample(w, i); };
+  const std::function<std::optional<GraspResult>(Planner::Worker&, int)> run =
+      [&](Planner::Worker& w, int i) -> std::optional<GraspResult> {
+    GraspResult g = planner.RunSample(w, i);
+    if (g.usable()) return g;
+    tally.Add(std::move(g));
+    return std::nullopt;
+  };
+  FilteredMap<GraspResult> sampled = DeterministicFilterMap(map, make, run);
   PlanResult result;
-  result.grasps = DeterministicMap(map, make, run);
+  result.grasps = std::move(kept);
+  for (GraspResult& g : sampled.kept) result.grasps.push_back(std::move(g));
+  for (GraspResult& g : tally.examples()) result.grasps.push_back(std::move(g));
   result.approach = planner.approach();
   RankGrasps(result.grasps, s.rank_by);
-  result.summary = Summarize(result.grasps);
+  result.summary = SummarizeKept(result.grasps, tally, std::max(map.first, sampled.end));
+  result.summary.interrupted = sampled.cancelled;
   result.summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

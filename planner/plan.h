@@ -16,6 +16,7 @@
 //   planner::PlanResult r = planner::Plan(request, hand);
 //   r.grasps.front();  // best grasp (usable ones first, by epsilon or volume)
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -36,11 +37,24 @@ struct PlanResult {
 /// Progress of a run: (samples done, seconds elapsed), called from the calling thread.
 using PlanProgress = std::function<void(int, double)>;
 
-/// Plans grasps for the request with `hand`. Throws InputError for unusable input: no sample
-/// limit (neither grasps nor time), an unknown grip, an empty part mesh, a bad approach, bad
-/// quality parameters. The result does not depend on settings.threads.
+/// How a run may be stopped, and where it starts.
+struct PlanControl {
+  /// when set and true (e.g. by a SIGINT handler), no further sample is started; the samples
+  /// running finish and the result is marked interrupted
+  const std::atomic<bool>* cancel = nullptr;
+  /// an earlier interrupted run of the same request (its grasps and summary as written):
+  /// sampling continues at sample resume->summary.samples and the result is the one an
+  /// uninterrupted run would have given
+  const PlanResult* resume = nullptr;
+};
+
+/// Plans grasps for the request with `hand`: every usable grasp, and of the rejected samples
+/// the settings.rejected_examples lowest ids per reason (all counted in the summary). Throws
+/// InputError for unusable input: no sample limit (neither grasps nor time), an unknown grip, an
+/// empty part mesh, a bad approach, bad quality parameters. The result does not depend on
+/// settings.threads.
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
-                const PlanProgress& progress = {});
+                const PlanProgress& progress = {}, const PlanControl& control = {});
 
 /// A prepared plan: meshes with their hierarchies, the approach, the hand's tables. Samples may
 /// be run from many threads, each with its own Worker.

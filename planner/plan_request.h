@@ -51,6 +51,9 @@ struct PlanSettings {
   std::optional<double> time_s;       ///< wall-clock budget (s); the first limit reached stops
   int max_samples = 100000;           ///< cap on samples under a time budget alone
   int threads = 1;                    ///< worker threads (>= 1)
+  /// rejected samples kept in the result per reason category (the lowest ids); the others are
+  /// only counted. < 0 keeps every rejected sample (`plan --keep-rejected`).
+  int rejected_examples = 3;
   RankBy rank_by = RankBy::kEpsilon;
   /// kFast: BVH walks and the fast quality; kReference: Bullet's contactPairTest and the full
   /// Qhull hull (the straightforward path the fast one is checked against).

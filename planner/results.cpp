@@ -116,6 +116,46 @@ PlanSummary Summarize(const std::vector<GraspResult>& grasps) {
   return s;
 }
 
+void RejectionTally::Restore(const PlanSummary& earlier, const std::vector<GraspResult>& rejected) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  counts_ = earlier.rejections;
+  force_closure_ = earlier.force_closure - earlier.usable;
+  kept_.clear();
+  for (const GraspResult& g : rejected) kept_[ReasonCategory(g.rejection)].push_back(g);
+  for (auto& [reason, list] : kept_)
+    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+}
+
+void RejectionTally::Add(GraspResult g) {
+  const std::string reason = ReasonCategory(g.rejection);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counts_[reason];
+  if (g.force_closure) ++force_closure_;
+  std::vector<GraspResult>& list = kept_[reason];
+  // keep the lowest ids: insert in id order, drop the highest beyond the limit
+  const auto at = std::lower_bound(list.begin(), list.end(), g.id,
+                                   [](const GraspResult& a, int id) { return a.id < id; });
+  if (examples_ >= 0 && at - list.begin() >= examples_) return;
+  list.insert(at, std::move(g));
+  if (examples_ >= 0 && static_cast<int>(list.size()) > examples_) list.pop_back();
+}
+
+std::vector<GraspResult> RejectionTally::examples() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<GraspResult> out;
+  for (const auto& [reason, list] : kept_) out.insert(out.end(), list.begin(), list.end());
+  return out;
+}
+
+PlanSummary SummarizeKept(const std::vector<GraspResult>& grasps, const RejectionTally& tally,
+                          int samples) {
+  PlanSummary s = Summarize(grasps);
+  s.samples = samples;
+  s.rejections = tally.counts();
+  s.force_closure = s.usable + tally.force_closure();
+  return s;
+}
+
 std::string FormatSummary(const PlanSummary& s) {
   std::ostringstream out;
   const auto pct = [&](int n) {
@@ -133,6 +173,7 @@ std::string FormatSummary(const PlanSummary& s) {
   if (s.best_epsilon) out << "best epsilon:   " << *s.best_epsilon << "\n";
   else out << "best epsilon:   none (no usable grasp)\n";
   if (s.best_volume) out << "best volume:    " << *s.best_volume << "\n";
+  if (s.interrupted) out << "interrupted:    yes (continue with plan --resume)\n";
   if (!s.rejections.empty()) {
     out << "rejected:\n";
     std::vector<std::pair<std::string, int>> r(s.rejections.begin(), s.rejections.end());
@@ -157,7 +198,8 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                      {"contact_tolerance", st.contact_tolerance},
                      {"compute_volume", st.compute_volume},
                      {"step", st.step},
-                     {"standoff", st.standoff}};
+                     {"standoff", st.standoff},
+                     {"rejected_examples", st.rejected_examples}};
   if (st.grasps) doc["settings"]["grasps"] = *st.grasps;
   if (st.time_s) doc["settings"]["time_s"] = *st.time_s;
   // how to re-score a grasp from this file alone (README "Grasp quality")
@@ -179,6 +221,7 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
   const Eigen::Quaterniond q_WP(info.X_WP.linear());
   doc["part_pose"] = {{"position", Vec3(info.X_WP.translation())},
                       {"quaternion_wxyz", {q_WP.w(), q_WP.x(), q_WP.y(), q_WP.z()}}};
+  doc["interrupted"] = summary.interrupted;
   json rej = json::object();
   for (const auto& [reason, n] : summary.rejections) rej[reason] = n;
   doc["summary"] = {{"samples", summary.samples},
@@ -196,7 +239,9 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["sample_seed"] = g.sample_seed;
     j["grip"] = g.grip;
     j["roll_rad"] = g.roll;
-    const Eigen::Quaterniond q = g.q_WH.normalized();
+    // the planner stores unit quaternions and the file keeps them as they are, so a grasp read
+    // back (plan --resume) is written again with the same bytes
+    const Eigen::Quaterniond& q = g.q_WH;
     j["hand_pose"] = {{"position", Vec3(g.p_WH)},
                       {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
     j["joint_angles_rad"] = std::vector<double>(g.joints.data(), g.joints.data() + g.joints.size());
@@ -342,6 +387,62 @@ json ParseDocument(const std::string& text, const std::string& name) {
   }
 }
 
+int Integer(const Reader& r, const json& v, const std::string& where) {
+  if (!v.is_number_integer()) r.Fail(where, "an integer", v);
+  return v.get<int>();
+}
+
+bool Boolean(const Reader& r, const json& v, const std::string& where) {
+  if (!v.is_boolean()) r.Fail(where, "true or false", v);
+  return v.get<bool>();
+}
+
+// the "settings" object GraspsJson writes, over the defaults in `s`
+void ReadSettings(const Reader& r, const json& j, PlanSettings& s) {
+  if (!j.is_object()) r.Fail("settings", "an object", j);
+  if (j.contains("seed")) {
+    if (!j["seed"].is_number_unsigned()) r.Fail("settings.seed", "an unsigned integer", j["seed"]);
+    s.seed = j["seed"].get<std::uint64_t>();
+  }
+  if (j.contains("grasps")) s.grasps = Integer(r, j["grasps"], "settings.grasps");
+  if (j.contains("time_s")) s.time_s = r.Number(j["time_s"], "settings.time_s");
+  if (j.contains("rank_by")) {
+    const std::string v = r.String(j["rank_by"], "settings.rank_by");
+    if (v != "epsilon" && v != "volume") r.Fail("settings.rank_by", "epsilon or volume", j["rank_by"]);
+    s.rank_by = v == "volume" ? RankBy::kVolume : RankBy::kEpsilon;
+  }
+  if (j.contains("query_mode")) {
+    const std::string v = r.String(j["query_mode"], "settings.query_mode");
+    if (v != "fast" && v != "reference") r.Fail("settings.query_mode", "fast or reference", j["query_mode"]);
+    s.query_mode = v == "reference" ? sim::QueryMode::kReference : sim::QueryMode::kFast;
+  }
+  if (j.contains("compute_volume"))
+    s.compute_volume = Boolean(r, j["compute_volume"], "settings.compute_volume");
+  if (j.contains("contact_tolerance"))
+    s.contact_tolerance = r.Number(j["contact_tolerance"], "settings.contact_tolerance");
+  if (j.contains("step")) s.step = r.Number(j["step"], "settings.step");
+  if (j.contains("standoff")) s.standoff = r.Number(j["standoff"], "settings.standoff");
+  if (j.contains("rejected_examples"))
+    s.rejected_examples = Integer(r, j["rejected_examples"], "settings.rejected_examples");
+}
+
+// the "summary" object GraspsJson writes
+void ReadSummary(const Reader& r, const json& j, PlanSummary& s) {
+  if (!j.is_object()) r.Fail("summary", "an object", j);
+  s.samples = Integer(r, r.Field(j, "summary", "samples"), "summary.samples");
+  s.force_closure = Integer(r, r.Field(j, "summary", "force_closure"), "summary.force_closure");
+  s.usable = Integer(r, r.Field(j, "summary", "usable"), "summary.usable");
+  const json& rej = r.Field(j, "summary", "rejections");
+  if (!rej.is_object()) r.Fail("summary.rejections", "an object", rej);
+  for (const auto& [reason, n] : rej.items())
+    s.rejections[reason] = Integer(r, n, "summary.rejections." + reason);
+  for (const char* key : {"best_epsilon", "best_volume"}) {
+    if (!j.contains(key) || j[key].is_null()) continue;
+    const double v = r.Number(j[key], std::string("summary.") + key);
+    (std::string(key) == "best_epsilon" ? s.best_epsilon : s.best_volume) = v;
+  }
+}
+
 }  // namespace
 
 PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages) {
@@ -362,6 +463,15 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
     if (std::abs(quat.norm() - 1) > 1e-6) r.Fail("part_pose.quaternion_wxyz", "a unit quaternion", q);
     info.X_WP.linear() = quat.normalized().toRotationMatrix();
   }
+  if (doc.contains("settings")) ReadSettings(r, doc["settings"], info.settings);
+  if (doc.contains("summary")) ReadSummary(r, doc["summary"], info.summary);
+  if (doc.contains("interrupted")) {
+    if (!doc["interrupted"].is_boolean()) r.Fail("interrupted", "true or false", doc["interrupted"]);
+    info.summary.interrupted = doc["interrupted"].get<bool>();
+  }
+  if (doc.contains("approach"))
+    info.approach_point_W =
+        r.Vector(r.Field(doc["approach"], "approach", "point"), "approach.point");
   return info;
 }
 

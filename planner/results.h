@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct PlanSummary {
   std::map<std::string, int> rejections;  ///< reason (without details after ':') -> count
   std::optional<double> best_epsilon;     ///< of the usable grasps
   std::optional<double> best_volume;
+  /// sampling was stopped (SIGINT/SIGTERM) before its limit: samples 0..samples-1 are done and
+  /// `plan --resume` continues from there
+  bool interrupted = false;
   double seconds = 0;
   double grasps_per_second() const { return seconds > 0 ? samples / seconds : 0; }
 };
@@ -67,6 +71,34 @@ void RankGrasps(std::vector<GraspResult>& grasps, RankBy rank_by);
 
 /// Counts over the grasps (seconds filled by the caller).
 PlanSummary Summarize(const std::vector<GraspResult>& grasps);
+
+/// The rejected samples of a run, counted per reason category (as PlanSummary::rejections),
+/// keeping only the `examples` lowest-id samples of each category (every one when examples < 0),
+/// so memory stays flat over millions of rejections. Add is thread-safe, and what is kept depends
+/// only on the set of samples added, never on their order or the thread count.
+class RejectionTally {
+ public:
+  explicit RejectionTally(int examples) : examples_(examples) {}
+  /// Starts from an earlier run's counts and kept rejected grasps (a resumed plan).
+  void Restore(const PlanSummary& earlier, const std::vector<GraspResult>& rejected);
+  void Add(GraspResult rejected);
+  /// The kept examples (any order) and the counts.
+  std::vector<GraspResult> examples() const;
+  const std::map<std::string, int>& counts() const { return counts_; }
+  int force_closure() const { return force_closure_; }  ///< rejected yet in force closure
+
+ private:
+  int examples_;
+  mutable std::mutex mutex_;
+  std::map<std::string, int> counts_;
+  std::map<std::string, std::vector<GraspResult>> kept_;  // per category, sorted by id
+  int force_closure_ = 0;
+};
+
+/// The summary of a run that kept `grasps` (every usable one, some rejected ones) out of
+/// `samples` samples whose rejections `tally` counted.
+PlanSummary SummarizeKept(const std::vector<GraspResult>& grasps, const RejectionTally& tally,
+                          int samples);
 
 /// The summary as the CLI prints it (several lines, each ending in '\n').
 std::string FormatSummary(const PlanSummary& summary);
@@ -99,10 +131,17 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
 struct PlanFileInfo {
   std::string scene;  ///< the scene file as `plan` was given it; empty when absent
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+  /// the recorded settings (seed, grasps, time_s, rank_by, query_mode, compute_volume,
+  /// contact_tolerance, step, standoff, rejected_examples) over the defaults
+  PlanSettings settings;
+  /// the recorded counts (samples, force_closure, usable, rejections, best values, interrupted)
+  PlanSummary summary;
+  Eigen::Vector3d approach_point_W = Eigen::Vector3d::Zero();  ///< "approach.point"
 };
 
-/// Reads "scene" and "part_pose" of a grasps.json. Throws InputError "file: element: expected
-/// ... (was ...)" on malformed input.
+/// Reads "scene", "part_pose", "settings", "summary", "interrupted" and "approach" of a
+/// grasps.json (the ones a file lacks keep their defaults). Throws InputError "file: element:
+/// expected ... (was ...)" on malformed input.
 PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages);
 
 /// One grasp to re-score: its contacts and the quality parameters.

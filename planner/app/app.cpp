@@ -212,11 +212,12 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
 }
 
 PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
-                       const planner::PlanProgress& progress) {
+                       const planner::PlanProgress& progress,
+                       const planner::PlanControl& control) {
   PlannedScene plan{scene, {}, SceneHand(scene), {}};
   plan.request = ScenePlanRequest(scene, meshes, plan.hand);
-  plan.result = planner::Plan(plan.request, plan.hand, progress);
-  if (scene.shake.enabled) {
+  plan.result = planner::Plan(plan.request, plan.hand, progress, control);
+  if (scene.shake.enabled && !plan.result.summary.interrupted) {
     ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, scene.shake.top);
   }
   return plan;

@@ -130,9 +130,23 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
                                       const hand::HandModel& hand);
 
 /// Plans the scene (ScenePlanRequest, then planner::Plan), then shakes the best
-/// scene.shake.top usable grasps when scene.shake.enabled. progress as planner::Plan.
+/// scene.shake.top usable grasps when scene.shake.enabled (not when interrupted). progress and
+/// control as planner::Plan.
 PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
-                       const planner::PlanProgress& progress = {});
+                       const planner::PlanProgress& progress = {},
+                       const planner::PlanControl& control = {});
+
+/// An earlier plan to continue: its scene with the recorded planner settings (threads aside),
+/// and what it had done (grasps and counts of grasps.json).
+struct PlanToResume {
+  std::string grasps_path;
+  planner::SceneSpec scene;
+  planner::PlanResult earlier;
+};
+
+/// Reads dir/grasps.json and its scene (`scene_path` when given, else the one it records) for
+/// `plan --resume`. Throws InputError naming the file when it is missing or malformed.
+PlanToResume ReadPlanToResume(const std::string& dir, const std::string& scene_path = "");
 
 /// Writes grasps.json, grasps.csv (output.csv) and the pictures of the best output.top grasps
 /// (output.png) into dir, creating it. Returns the paths written, grasps.json first.

@@ -2,6 +2,7 @@
 // Each graspsim subcommand lives in its own file in planner/cli/ and registers itself on the app.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <string>
 #include <utility>
 
@@ -15,12 +16,18 @@ namespace graspsim::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitUnusable = 1;  ///< the input was read but is not usable (e.g. check)
 inline constexpr int kExitBadInput = 2;  ///< bad input or usage: a message says what and where
+inline constexpr int kExitInterrupted = 130;  ///< stopped by SIGINT/SIGTERM after writing its work
 
 /// Thrown by a subcommand's callback to end the program with this exit code after it has
 /// printed its own output (main catches it).
 struct Exit {
   int code;
 };
+
+/// Installs SIGINT and SIGTERM handlers that set the returned flag (each resets itself, so a
+/// second signal ends the program the usual way). The long commands check the flag, write what
+/// is done and exit with kExitInterrupted.
+const std::atomic<bool>& CatchInterrupts();
 
 /// "x,y,z" -> the point; throws InputError naming `option` unless it is three finite numbers.
 Eigen::Vector3d ParsePoint(const std::string& text, const std::string& option);

@@ -31,6 +31,8 @@ struct PlanOptions {
   bool volume = false;
   std::optional<int> top;
   std::optional<int> shake;
+  bool keep_rejected = false;
+  std::string resume;
 };
 
 // a one-line bar with the estimated time left, redrawn in place on a terminal
@@ -82,6 +84,7 @@ void Override(const PlanOptions& o, planner::SceneSpec& scene) {
   if (o.seed) s.seed = *o.seed;
   if (o.reference) s.query_mode = sim::QueryMode::kReference;
   if (o.volume) s.compute_volume = true;
+  if (o.keep_rejected) s.rejected_examples = -1;
   if (o.rank_by == "volume") s.rank_by = planner::RankBy::kVolume;
   if (o.rank_by == "epsilon") s.rank_by = planner::RankBy::kEpsilon;
   if (o.top) scene.output.top = *o.top;
@@ -93,20 +96,39 @@ void Override(const PlanOptions& o, planner::SceneSpec& scene) {
 }
 
 void RunPlan(const PlanOptions& o) {
-  planner::SceneSpec scene = planner::LoadScene(o.scene);
-  Override(o, scene);
-  const std::string out = app::OutputDir(scene, o.out);
+  // --resume DIR: the earlier run's scene and settings; --grasps may raise the count
+  std::optional<app::PlanToResume> resume;
+  planner::SceneSpec scene;
+  if (!o.resume.empty()) {
+    resume = app::ReadPlanToResume(o.resume, o.scene);
+    scene = resume->scene;
+    if (o.seed && *o.seed != scene.planner.seed)
+      throw InputError("--seed: a resumed plan keeps its seed (was " + std::to_string(*o.seed) +
+                       ", expected " + std::to_string(scene.planner.seed) + ")");
+    if (o.threads) scene.planner.threads = *o.threads;
+    if (o.grasps) scene.planner.grasps = o.grasps;
+    if (o.no_png) scene.output.png = false;
+  } else {
+    if (o.scene.empty()) throw InputError("plan: give a scene file or --resume DIR");
+    scene = planner::LoadScene(o.scene);
+    Override(o, scene);
+  }
+  const std::string out = resume ? o.resume : app::OutputDir(scene, o.out);
   std::optional<app::PlannedScene> planned;
   std::vector<std::string> written;
+  planner::PlanControl control;
+  control.cancel = &CatchInterrupts();
+  if (resume) control.resume = &resume->earlier;
   app::WithThreads(scene.planner.threads, [&] {
     const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
     ProgressBar bar(scene.planner.grasps, scene.planner.time_s);
-    planned = app::PlanScene(scene, meshes, o.quiet ? planner::PlanProgress{} : std::ref(bar));
+    planned = app::PlanScene(scene, meshes, o.quiet ? planner::PlanProgress{} : std::ref(bar),
+                             control);
     written = app::WritePlanFiles(*planned, out);
   });
   const app::PlannedScene& plan = *planned;
   const planner::PlanSettings& s = plan.request.settings;
-  std::cout << "scene:          " << o.scene << " (" << scene.grip << ", "
+  std::cout << "scene:          " << scene.file << " (" << scene.grip << ", "
             << (s.query_mode == sim::QueryMode::kReference ? "reference" : "fast") << ", "
             << s.threads << (s.threads == 1 ? " thread" : " threads") << ", seed " << s.seed
             << ")\n";
@@ -127,6 +149,10 @@ void RunPlan(const PlanOptions& o) {
   if (written.size() > tables)
     std::cout << "pictures:       " << written.size() - tables - 1 << " grasps and "
               << written.back() << "\n";
+  if (plan.result.summary.interrupted) {
+    std::cout << "interrupted:    continue with graspsim plan --resume " << out << "\n";
+    throw Exit{kExitInterrupted};
+  }
 }
 
 }  // namespace
@@ -135,7 +161,12 @@ void AddPlanCommand(CLI::App& app) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plan", "Sample, approach, close and score grasps: grasps.json, grasps.csv, summary");
-  cmd->add_option("scene", options->scene, "scene file (YAML)")->required();
+  cmd->add_option("scene", options->scene, "scene file (YAML); with --resume, the one recorded");
+  cmd->add_option("--resume", options->resume,
+                  "continue the interrupted plan in this folder (its scene and settings; "
+                  "the result equals an uninterrupted run)");
+  cmd->add_flag("--keep-rejected", options->keep_rejected,
+                "keep every rejected sample in grasps.json (default: counts and 3 per reason)");
   cmd->add_option("-o,--out", options->out, "output folder (default: the scene's output.dir or out/<scene>)");
   auto* time = cmd->add_option("--time", options->time_s, "time budget in seconds");
   auto* grasps = cmd->add_option("--grasps", options->grasps, "number of samples")

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "hand/kinematics.h"
@@ -256,6 +258,7 @@ TEST(Plan, GivesTheSameGraspsWhateverTheThreadCount) {
   const hand::HandModel hand = Gripper();
   PlanRequest r = BoxRequest(0.02);
   r.settings.grasps = 12;
+  r.settings.rejected_examples = -1;  // keep every sample to compare them all
   r.settings.threads = 1;
   const PlanResult one = Plan(r, hand);
   r.settings.threads = 3;
@@ -267,6 +270,125 @@ TEST(Plan, GivesTheSameGraspsWhateverTheThreadCount) {
     EXPECT_EQ(one.grasps[i].p_WH, three.grasps[i].p_WH);
     EXPECT_EQ(one.grasps[i].joints, three.grasps[i].joints);
     EXPECT_EQ(one.grasps[i].epsilon, three.grasps[i].epsilon);
+  }
+}
+
+// a plate just above the box, where the open hand starts: every sample is rejected at once
+PlanRequest AllRejectedRequest(int grasps) {
+  PlanRequest r = BoxRequest(0.02);
+  r.obstacles.push_back({"plate", Box(0.2, 0.2, 0.005, Vector3d(0, 0, 0.08)), Isometry3d::Identity()});
+  r.settings.grasps = grasps;
+  return r;
+}
+
+RunInfo InfoOf(const PlanRequest& r, const PlanResult& result) {
+  RunInfo info;
+  info.scene = "box";
+  info.hand = "gripper";
+  info.settings = r.settings;
+  info.approach = result.approach;
+  info.X_WP = r.X_WP;
+  return info;
+}
+
+TEST(Plan, KeepsOnlyThreeExamplesOf100000RejectedSamplesAndCountsThemAll) {
+  const hand::HandModel hand = Gripper();
+  PlanRequest r = AllRejectedRequest(100000);
+  r.settings.threads = 2;
+  const PlanResult result = Plan(r, hand);
+  EXPECT_EQ(result.summary.samples, 100000);
+  EXPECT_EQ(result.summary.usable, 0);
+  ASSERT_EQ(result.summary.rejections.size(), 1u);
+  EXPECT_EQ(result.summary.rejections.at("collides with obstacle"), 100000);
+  // the examples are the lowest ids, whichever thread ran them
+  ASSERT_EQ(result.grasps.size(), 3u);
+  std::vector<int> ids;
+  for (const GraspResult& g : result.grasps) ids.push_back(g.id);
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(result.grasps[0].rejection, "collides with obstacle plate at the start of the approach");
+  // a few kilobytes of header and three grasps, not 164 MB
+  EXPECT_LT(GraspsJson(InfoOf(r, result), result.summary, result.grasps).size(), 20000u);
+}
+
+TEST(Plan, KeepsEveryRejectedSampleWhenAskedTo) {
+  const hand::HandModel hand = Gripper();
+  PlanRequest r = AllRejectedRequest(50);
+  r.settings.rejected_examples = -1;
+  const PlanResult result = Plan(r, hand);
+  EXPECT_EQ(result.grasps.size(), 50u);
+  EXPECT_EQ(result.summary.rejections.at("collides with obstacle"), 50);
+}
+
+TEST(Plan, KeepsTheSameExamplesAndCountsWhateverTheThreadCount) {
+  const hand::HandModel hand = Gripper();
+  PlanRequest r = BoxRequest(0.02);
+  r.settings.grasps = 40;
+  r.settings.threads = 1;
+  const PlanResult one = Plan(r, hand);
+  r.settings.threads = 3;
+  const PlanResult three = Plan(r, hand);
+  ASSERT_LT(one.grasps.size(), 40u) << "every sample was kept: the case under test did not happen";
+  EXPECT_EQ(GraspsJson(InfoOf(r, one), one.summary, one.grasps),
+            GraspsJson(InfoOf(r, three), three.summary, three.grasps));
+}
+
+// a plan stopped by its cancel flag after about `after` samples (set from the progress callback)
+PlanResult CancelledPlan(const PlanRequest& r, const hand::HandModel& hand, int after) {
+  std::atomic<bool> cancel{false};
+  PlanControl control;
+  control.cancel = &cancel;
+  return Plan(r, hand, [&](int done, double) { if (done >= after) cancel.store(true); }, control);
+}
+
+TEST(Plan, ResumedFromItsWrittenFileAfterACancelGivesTheUninterruptedBytes) {
+  const hand::HandModel hand = Gripper();
+  // a mix of outcomes: the box between a wall that some rolls hit and a free side
+  PlanRequest r = BoxRequest(0.02);
+  r.obstacles.push_back({"wall", Box(0.005, 0.2, 0.2, Vector3d(0.07, 0, 0.05)), Isometry3d::Identity()});
+  r.settings.grasps = 400;
+  r.settings.threads = 2;
+  const PlanResult full = Plan(r, hand);
+  const std::string expected = GraspsJson(InfoOf(r, full), full.summary, full.grasps);
+
+  PlanResult cut = CancelledPlan(r, hand, 20);
+  ASSERT_TRUE(cut.summary.interrupted);
+  ASSERT_LT(cut.summary.samples, 400);
+  ASSERT_GT(cut.summary.rejections.size(), 0u);
+  const std::string written = GraspsJson(InfoOf(r, cut), cut.summary, cut.grasps);
+  EXPECT_NE(written.find("\"interrupted\": true"), std::string::npos);
+
+  // what plan --resume reads back from the file
+  PlanResult earlier;
+  earlier.grasps = ParseGraspsJson(written, "grasps.json");
+  const PlanFileInfo info = ParsePlanFileInfo(written, "grasps.json");
+  earlier.summary = info.summary;
+  earlier.approach.p_W = info.approach_point_W;
+  EXPECT_EQ(info.settings.seed, r.settings.seed);
+  EXPECT_EQ(info.settings.grasps, r.settings.grasps);
+  ASSERT_TRUE(info.summary.interrupted);
+  ASSERT_EQ(info.summary.samples, cut.summary.samples);
+  PlanControl control;
+  control.resume = &earlier;
+  r.settings.threads = 1;  // the thread count may change on resume
+  const PlanResult resumed = Plan(r, hand, {}, control);
+  EXPECT_FALSE(resumed.summary.interrupted);
+  EXPECT_EQ(GraspsJson(InfoOf(r, resumed), resumed.summary, resumed.grasps), expected);
+}
+
+TEST(Plan, RefusesToResumeARunWithAnotherApproachPoint) {
+  const hand::HandModel hand = Gripper();
+  const PlanRequest r = AllRejectedRequest(10);
+  PlanResult earlier = CancelledPlan(r, hand, 1);
+  earlier.approach.p_W += Vector3d(0.01, 0, 0);
+  PlanControl control;
+  control.resume = &earlier;
+  try {
+    Plan(r, hand, {}, control);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("approach point is not the earlier run's"), std::string::npos)
+        << e.what();
   }
 }
 

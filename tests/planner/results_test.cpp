@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -178,6 +179,78 @@ TEST(Summarize, CountsForceClosureAndRejectionCategories) {
   const std::string text = FormatSummary(s);
   EXPECT_NE(text.find("force closure:  2 (50.0%)"), std::string::npos) << text;
   EXPECT_NE(text.find("2.0 grasps/s"), std::string::npos) << text;
+}
+
+TEST(RejectionTally, KeepsTheLowestIdsPerReasonWhateverTheOrderOfArrival) {
+  std::vector<GraspResult> g(10);
+  for (int i = 0; i < 10; ++i) {
+    g[i].id = i;
+    g[i].rejection = i % 2 ? "no contact" : "collides with obstacle wall at path pose " + std::to_string(i);
+    g[i].force_closure = i % 2 == 0;
+  }
+  std::vector<std::vector<int>> kept;
+  for (const std::vector<int>& order : {std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9},
+                                        std::vector<int>{9, 7, 8, 3, 1, 6, 5, 0, 2, 4}}) {
+    RejectionTally tally(2);
+    for (int i : order) tally.Add(g[i]);
+    EXPECT_EQ(tally.counts().at("no contact"), 5);
+    EXPECT_EQ(tally.counts().at("collides with obstacle"), 5);
+    EXPECT_EQ(tally.force_closure(), 5);
+    std::vector<int> ids;
+    for (const GraspResult& e : tally.examples()) ids.push_back(e.id);
+    std::sort(ids.begin(), ids.end());
+    kept.push_back(ids);
+  }
+  EXPECT_EQ(kept[0], (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(kept[1], kept[0]);
+}
+
+TEST(SummarizeKept, CountsTheTalliedRejectionsBesidesTheKeptGrasps) {
+  std::vector<GraspResult> kept(2);
+  kept[0].force_closure = true;
+  kept[0].epsilon = 0.3;
+  kept[1].rejection = "no contact";
+  RejectionTally tally(1);
+  tally.Add(kept[1]);
+  GraspResult fc_but_colliding;
+  fc_but_colliding.force_closure = true;
+  fc_but_colliding.rejection = "collides with obstacle wall";
+  tally.Add(fc_but_colliding);
+  tally.Add(kept[1]);
+  const PlanSummary s = SummarizeKept(kept, tally, 7);
+  EXPECT_EQ(s.samples, 7);
+  EXPECT_EQ(s.usable, 1);
+  EXPECT_EQ(s.force_closure, 2);
+  EXPECT_EQ(s.rejections.at("no contact"), 2);
+  EXPECT_EQ(s.rejections.at("collides with obstacle"), 1);
+}
+
+TEST(ParsePlanFileInfo, ReadsBackTheSettingsAndSummaryGraspsJsonWrote) {
+  RunInfo info;
+  info.settings.seed = 42;
+  info.settings.grasps = 17;
+  info.settings.rank_by = RankBy::kVolume;
+  info.settings.rejected_examples = -1;
+  info.approach.p_W = Vector3d(0.1, 0.2, 0.3);
+  PlanSummary summary;
+  summary.samples = 9;
+  summary.usable = 1;
+  summary.force_closure = 2;
+  summary.rejections = {{"no contact", 8}};
+  summary.best_epsilon = 0.25;
+  summary.interrupted = true;
+  const PlanFileInfo back =
+      ParsePlanFileInfo(GraspsJson(info, summary, {SomeGrasp(0)}), "grasps.json");
+  EXPECT_EQ(back.settings.seed, 42u);
+  EXPECT_EQ(back.settings.grasps, 17);
+  EXPECT_EQ(back.settings.rank_by, RankBy::kVolume);
+  EXPECT_EQ(back.settings.rejected_examples, -1);
+  EXPECT_EQ(back.summary.samples, 9);
+  EXPECT_EQ(back.summary.force_closure, 2);
+  EXPECT_EQ(back.summary.rejections, summary.rejections);
+  EXPECT_EQ(back.summary.best_epsilon, 0.25);
+  EXPECT_TRUE(back.summary.interrupted);
+  EXPECT_EQ(back.approach_point_W, info.approach.p_W);
 }
 
 TEST(GraspsCsv, HasAHeaderAndOneRowPerGraspWithQuotedReasons) {
