@@ -51,6 +51,9 @@ void AddColorCommand(CLI::App& app);
 /// graspsim quality CONTACTS.json: epsilon, volume and force closure of one grasp (planner/quality.h).
 void AddQualityCommand(CLI::App& app);
 
+/// graspsim batch STUDY -o DIR: a study of many plans (planner/cli/batch_command.cpp).
+void AddBatchCommand(CLI::App& app);
+
 /// graspsim shake GRASPS.json: dynamic shake test of the best grasps (planner/cli/shake_command.cpp).
 void AddShakeCommand(CLI::App& app);
 

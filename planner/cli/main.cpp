@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   graspsim::cli::AddColorCommand(app);
   graspsim::cli::AddPlanCommand(app);
   graspsim::cli::AddShakeCommand(app);
+  graspsim::cli::AddBatchCommand(app);
 
   try {
     app.parse(argc, argv);
