@@ -1,0 +1,95 @@
+// Ctrl-C during graspsim plan: the program (started here with fork/exec, so SIGINT is not
+// ignored as in a shell's background job) writes what it has done marked interrupted, exits
+// 130, and plan --resume finishes it to the bytes of an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace graspsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
+
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// starts graspsim with args (stdout and stderr to log), returns its pid
+pid_t Start(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string binary = GRASPSIM_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(99);
+    ::execv(binary.c_str(), argv.data());
+    _exit(98);
+  }
+  return pid;
+}
+
+int ExitCode(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterruptedBytes) {
+  const fs::path dir = fs::temp_directory_path() / "graspsim_plan_interrupt_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = kScenes + "cem_box.yaml";
+  const std::vector<std::string> common = {"plan", scene, "--grasps", "3000", "--no-png", "-q"};
+
+  // interrupted after a few seconds of sampling (mesh preparation comes first)
+  std::vector<std::string> cut_args = common;
+  for (const char* a : {"--threads", "2", "-o"}) cut_args.push_back(a);
+  cut_args.push_back((dir / "cut").string());
+  const pid_t pid = Start(cut_args, (dir / "cut.log").string());
+  std::this_thread::sleep_for(std::chrono::seconds(6));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  ASSERT_EQ(ExitCode(pid), 130) << Slurp((dir / "cut.log").string());
+  const nlohmann::json cut = nlohmann::json::parse(Slurp((dir / "cut" / "grasps.json").string()));
+  ASSERT_TRUE(cut["interrupted"].get<bool>());
+  const int done = cut["summary"]["samples"].get<int>();
+  ASSERT_LT(done, 3000) << "the plan ended before the signal: the case under test did not happen";
+  std::cout << "interrupted after " << done << " of 3000 samples\n";
+
+  // resumed on another thread count
+  const std::string resume = std::string(GRASPSIM_BINARY) + " plan --resume " +
+                             (dir / "cut").string() + " --no-png -q --threads 1 > " +
+                             (dir / "resume.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(resume.c_str()), 0) << Slurp((dir / "resume.log").string());
+
+  std::string full = std::string(GRASPSIM_BINARY);
+  for (const std::string& a : common) full += " '" + a + "'";
+  full += " --threads 2 -o " + (dir / "full").string() + " > /dev/null";
+  ASSERT_EQ(std::system(full.c_str()), 0);
+  const std::string expected = Slurp((dir / "full" / "grasps.json").string());
+  ASSERT_FALSE(expected.empty());
+  EXPECT_TRUE(Slurp((dir / "cut" / "grasps.json").string()) == expected)
+      << "resumed grasps.json differs from the uninterrupted run's";
+  EXPECT_TRUE(Slurp((dir / "cut" / "grasps.csv").string()) ==
+              Slurp((dir / "full" / "grasps.csv").string()));
+}
+
+}  // namespace
+}  // namespace graspsim::cli
