@@ -497,15 +497,7 @@ SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_m
   ctx.file = name_for_messages;
   ctx.base_dir = base_dir.empty() ? fs::current_path() : fs::path(base_dir);
 
-  if (yaml_text.find('\0') != std::string::npos) {
-    Fail(ctx, 0, "expected a YAML scene file (found binary data: is this a mesh?)");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    Fail(ctx, e.mark.is_null() ? 0 : e.mark.line + 1, "invalid YAML: " + Printable(e.msg));
-  }
+  const YAML::Node root = LoadYaml(ctx, yaml_text);
   if (root.IsNull() || !root.IsDefined()) {
     Fail(ctx, 0, "empty scene file (expected a mapping with at least a \"part\" section)");
   }

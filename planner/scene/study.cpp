@@ -124,12 +124,7 @@ StudySpec ParseStudy(const std::string& yaml_text, const std::string& name_for_m
   ctx.file = name_for_messages;
   ctx.base_dir = base_dir.empty() ? fs::current_path() : fs::path(base_dir);
   ctx.document = "study";
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    Fail(ctx, e.mark.is_null() ? 0 : e.mark.line + 1, "invalid YAML: " + Printable(e.msg));
-  }
+  const YAML::Node root = LoadYaml(ctx, yaml_text);
   const Value top{root, "", LineOf(root, 1)};
   if (!root.IsMap()) {
     Fail(ctx, top.line, "expected a study: a mapping with \"scenes\" or \"template\" and "

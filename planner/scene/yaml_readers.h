@@ -367,6 +367,18 @@ inline std::string ExistingFile(const Context& ctx, const Value& v, const std::s
   return fs::absolute(p, ec).lexically_normal().string();
 }
 
+/// The document of a YAML file's text; throws InputError "file:line: invalid YAML: ..." (binary
+/// data, e.g. a mesh given by mistake, is reported as such).
+inline YAML::Node LoadYaml(const Context& ctx, const std::string& text) {
+  if (text.find('\0') != std::string::npos)
+    Fail(ctx, 0, "expected a YAML " + ctx.document + " file (found binary data: is this a mesh?)");
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Fail(ctx, e.mark.is_null() ? 0 : e.mark.line + 1, "invalid YAML: " + Printable(e.msg));
+  }
+}
+
 /// The length units a file may name.
 inline const std::vector<std::pair<std::string, LengthUnit>>& UnitChoices() {
   static const std::vector<std::pair<std::string, LengthUnit>> k = {
