@@ -173,7 +173,7 @@ std::string FormatSummary(const PlanSummary& s) {
   if (s.best_epsilon) out << "best epsilon:   " << *s.best_epsilon << "\n";
   else out << "best epsilon:   none (no usable grasp)\n";
   if (s.best_volume) out << "best volume:    " << *s.best_volume << "\n";
-  if (s.interrupted) out << "interrupted:    yes (continue with plan --resume)\n";
+  if (s.interrupted) out << "interrupted:    after " << s.samples << " samples\n";
   if (!s.rejections.empty()) {
     out << "rejected:\n";
     std::vector<std::pair<std::string, int>> r(s.rejections.begin(), s.rejections.end());

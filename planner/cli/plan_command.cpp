@@ -150,7 +150,7 @@ void RunPlan(const PlanOptions& o) {
     std::cout << "pictures:       " << written.size() - tables - 1 << " grasps and "
               << written.back() << "\n";
   if (plan.result.summary.interrupted) {
-    std::cout << "interrupted:    continue with graspsim plan --resume " << out << "\n";
+    std::cout << "continue with:  graspsim plan --resume " << out << "\n";
     throw Exit{kExitInterrupted};
   }
 }
