@@ -108,6 +108,11 @@ void RunPlan(const PlanOptions& o) {
     if (o.threads) scene.planner.threads = *o.threads;
     if (o.grasps) scene.planner.grasps = o.grasps;
     if (o.no_png) scene.output.png = false;
+    if (o.top) scene.output.top = *o.top;
+    if (o.shake) {  // the shake after planning is not recorded: give the same --shake again
+      scene.shake.enabled = *o.shake > 0;
+      scene.shake.top = *o.shake;
+    }
   } else {
     if (o.scene.empty()) throw InputError("plan: give a scene file or --resume DIR");
     scene = planner::LoadScene(o.scene);

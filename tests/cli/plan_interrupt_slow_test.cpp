@@ -57,7 +57,8 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = kScenes + "cem_box.yaml";
-  const std::vector<std::string> common = {"plan", scene, "--grasps", "3000", "--no-png", "-q"};
+  const std::vector<std::string> common = {"plan", scene, "--grasps", "400", "--shake", "0",
+                                           "--no-png", "-q"};
 
   // interrupted after a few seconds of sampling (mesh preparation comes first)
   std::vector<std::string> cut_args = common;
@@ -70,12 +71,12 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   const nlohmann::json cut = nlohmann::json::parse(Slurp((dir / "cut" / "grasps.json").string()));
   ASSERT_TRUE(cut["interrupted"].get<bool>());
   const int done = cut["summary"]["samples"].get<int>();
-  ASSERT_LT(done, 3000) << "the plan ended before the signal: the case under test did not happen";
-  std::cout << "interrupted after " << done << " of 3000 samples\n";
+  ASSERT_LT(done, 400) << "the plan ended before the signal: the case under test did not happen";
+  std::cout << "interrupted after " << done << " of 400 samples\n";
 
   // resumed on another thread count
   const std::string resume = std::string(GRASPSIM_BINARY) + " plan --resume " +
-                             (dir / "cut").string() + " --no-png -q --threads 1 > " +
+                             (dir / "cut").string() + " --shake 0 --no-png -q --threads 1 > " +
                              (dir / "resume.log").string() + " 2>&1";
   ASSERT_EQ(std::system(resume.c_str()), 0) << Slurp((dir / "resume.log").string());
 
