@@ -31,7 +31,7 @@ TEST(ParseStudy, MakesOneJobPerSceneAndGripWithUniqueIds) {
   const StudySpec s = ParseStudy(
       "name: three\n"
       "scenes: [cylinder.yaml, cem_box.yaml, tunnel_console.yaml]\n"
-      "grips: [Spherical Grip, Power Grip, Precision Grip]\n"
+      "grips: [Spherical Grip, Cylindrical Power Grip, Tip Pinch]\n"
       "planner: {grasps: 7, seed: 3}\n",
       "study.yaml", kScenes);
   EXPECT_EQ(s.name, "three");
@@ -46,7 +46,7 @@ TEST(ParseStudy, MakesOneJobPerSceneAndGripWithUniqueIds) {
   }
   EXPECT_EQ(ids.size(), 9u);
   EXPECT_EQ(s.jobs[0].grip, "Spherical Grip");
-  EXPECT_EQ(s.jobs[1].grip, "Power Grip");
+  EXPECT_EQ(s.jobs[1].grip, "Cylindrical Power Grip");
   EXPECT_EQ(s.jobs[3].scene.name, "cem_box");
 }
 
