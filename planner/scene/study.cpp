@@ -132,7 +132,7 @@ StudySpec ParseStudy(const std::string& yaml_text, const std::string& name_for_m
   }
   const Section s(ctx, top,
                   {"name", "description", "scenes", "template", "parts", "grips", "approaches",
-                   "planner"});
+                   "planner", "shake"});
   StudySpec study;
   study.file = name_for_messages;
   study.name = fs::path(name_for_messages).stem().string();
@@ -180,6 +180,11 @@ StudySpec ParseStudy(const std::string& yaml_text, const std::string& name_for_m
                                                 "an integer >= 0", "an integer >= 0"));
   }
 
+  // shake: N shakes the best N usable grasps of every job (0: none), over the scenes' own
+  std::optional<int> shake;
+  if (auto x = s.Get("shake"))
+    shake = static_cast<int>(Integer(ctx, *x, 0, 1000, "an integer from 0 to 1000"));
+
   for (const SceneSpec& base : bases) {
     const std::vector<std::string> job_grips = grips.empty() ? std::vector<std::string>{base.grip} : grips;
     const std::vector<ApproachChoice> job_approaches =
@@ -214,6 +219,10 @@ StudySpec ParseStudy(const std::string& yaml_text, const std::string& name_for_m
           job.scene.planner.time_s = time_s;
         }
         if (seed) job.scene.planner.seed = *seed;
+        if (shake) {
+          job.scene.shake.enabled = *shake > 0;
+          job.scene.shake.top = *shake;
+        }
         job.scene.planner.threads = 1;  // the batch runs jobs side by side
         job.scene.output.png = false;   // a study's results are tables, not pictures
         std::ostringstream id;

@@ -9,6 +9,7 @@
 //   approaches: {suggested: 3}        # optional: the colouring's top 3 per part, or points
 //                                     # [[x, y, z], ...] in the part frame (scene units)
 //   planner: {grasps: 50, seed: 1, time_s: 10}  # optional overrides of every job's planner
+//   shake: 5                          # optional: shake the best 5 grasps of each job (0: none)
 //
 // Jobs are the product scenes-or-parts x grips x approaches, in file order (parts of a glob in
 // sorted order). Relative paths resolve against the study file's folder.

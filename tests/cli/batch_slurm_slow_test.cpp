@@ -73,7 +73,7 @@ TEST_F(OneNodeSlurm, AnArrayWithOneTaskCancelledAndResumedGivesTheLocalTable) {
                        << "scenes: [" << kSource << "/scenes/cylinder.yaml, " << kSource
                        << "/scenes/cem_box.yaml, " << kSource << "/scenes/tunnel_console.yaml]\n"
                        << "grips: [Spherical Grip, Cylindrical Power Grip, Tip Pinch]\n"
-                       << "planner: {grasps: 30, seed: 2}\n";
+                       << "planner: {grasps: 30, seed: 2}\nshake: 0\n";
   const std::string bin = GRASPSIM_BINARY;
   const auto local = Shell(bin + " batch " + study + " -o " + (dir_ / "local").string() + " -q --threads 2");
   ASSERT_EQ(local.first, 0) << local.second;

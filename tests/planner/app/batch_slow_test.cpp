@@ -30,7 +30,7 @@ fs::path MakeStudy(const std::string& name) {
   std::ofstream(dir / "study.yaml") << "name: mixed\n"
                                     << "template: " << kScenes << "/cylinder.yaml\n"
                                     << "parts: {glob: \"parts/*.stl\", units: m}\n"
-                                    << "planner: {grasps: 12, seed: 5}\n";
+                                    << "planner: {grasps: 12, seed: 5}\nshake: 0\n";
   return dir;
 }
 
