@@ -57,7 +57,7 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = kScenes + "cem_box.yaml";
-  const std::vector<std::string> common = {"plan", scene, "--grasps", "400", "--shake", "0",
+  const std::vector<std::string> common = {"plan", scene, "--grasps", "1000", "--shake", "0",
                                            "--no-png", "-q"};
 
   // interrupted after a few seconds of sampling (mesh preparation comes first)
@@ -71,8 +71,8 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   const nlohmann::json cut = nlohmann::json::parse(Slurp((dir / "cut" / "grasps.json").string()));
   ASSERT_TRUE(cut["interrupted"].get<bool>());
   const int done = cut["summary"]["samples"].get<int>();
-  ASSERT_LT(done, 400) << "the plan ended before the signal: the case under test did not happen";
-  std::cout << "interrupted after " << done << " of 400 samples\n";
+  ASSERT_LT(done, 1000) << "the plan ended before the signal: the case under test did not happen";
+  std::cout << "interrupted after " << done << " of 1000 samples\n";
 
   // resumed on another thread count
   const std::string resume = std::string(GRASPSIM_BINARY) + " plan --resume " +
