@@ -86,7 +86,11 @@ std::optional<std::string> DiagnoseRejections(const std::vector<GraspResult>& fi
   const std::string kind = RejectionKind(first.front().rejection);
   for (const GraspResult& g : first)
     if (g.usable() || RejectionKind(g.rejection) != kind) return std::nullopt;
-  const std::string samples = "(first " + std::to_string(first.size()) + " samples)";
+  return DiagnoseRejectionKind(kind, static_cast<int>(first.size()), grip);
+}
+
+std::string DiagnoseRejectionKind(const std::string& kind, int count, const std::string& grip) {
+  const std::string samples = "(first " + std::to_string(count) + " samples)";
   if (kind == "hand starts in collision with the part") {
     return "the open " + grip + " overlaps the part at the start pose for every roll tried " +
            samples + ": raise planner.standoff_mm or move the approach point";

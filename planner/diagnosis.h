@@ -34,4 +34,8 @@ std::string RejectionKind(const std::string& rejection);
 std::optional<std::string> DiagnoseRejections(const std::vector<GraspResult>& first,
                                               const std::string& grip);
 
+/// The diagnosis when each of the first `samples` samples was rejected with the RejectionKind
+/// `kind`: what happened and what to change (what DiagnoseRejections says for such samples).
+std::string DiagnoseRejectionKind(const std::string& kind, int samples, const std::string& grip);
+
 }  // namespace graspsim::planner

@@ -3,6 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <iomanip>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "hand/kinematics.h"
@@ -30,6 +36,12 @@ double BoundingRadius(const sim::ConvexShape& shape) {
   if (const auto* c = std::get_if<sim::Capsule>(&shape)) return c->radius() + c->half_length();
   const auto& r = std::get<sim::Rss>(shape);
   return r.radius() + std::hypot(r.half_x(), r.half_y());
+}
+
+std::string FormatPoint(const Vector3d& p) {
+  std::ostringstream s;
+  s << std::setprecision(9) << p.x() << ", " << p.y() << ", " << p.z();
+  return s.str();
 }
 
 }  // namespace
@@ -184,7 +196,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   g.quality = req.quality;
   const auto finish = [&](const Isometry3d& X_WH, const VectorXd& q, double t) {
     g.p_WH = X_WH.translation();
-    g.q_WH = Eigen::Quaterniond(X_WH.linear());
+    g.q_WH = Eigen::Quaterniond(X_WH.linear()).normalized();
     g.joints = q;
     g.approach_distance = t;
   };
@@ -221,54 +233,92 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
 namespace {
 
 // Samples in rounds of diagnose_after (500 when 0): round 0 draws rolls uniformly; each later
-// round spends kNearShare of its samples near the rolls of the usable grasps found so far
+// round spends kNearShare of its samples near the rolls of the usable grasps of the rounds before
 // (DrawSampleNear), so a result depends only on the finished rounds, never on the thread count.
 // Stops after round 0 with a diagnosis when each of its samples was rejected for one reason.
+// Usable grasps are kept; rejected ones go to the tally (counted, a few examples kept), so memory
+// stays flat over rejected samples. A resumed run restarts inside the round it stopped in, with
+// the good rolls of the rounds before, and so continues exactly as the uninterrupted run did.
 constexpr double kNearShare = 0.75;
 constexpr double kNearSpread = 0.1;  // rad
 
-std::vector<GraspResult> SampleInRounds(const Planner& planner, const PlanRequest& request,
-                                        const PlanProgress& progress,
-                                        const std::function<double()>& elapsed,
-                                        std::string* diagnosis) {
+struct Sampled {
+  std::vector<GraspResult> usable;  ///< in id order
+  int end = 0;                      ///< samples 0..end-1 are done
+  bool cancelled = false;
+  std::string diagnosis;
+};
+
+Sampled SampleInRounds(const Planner& planner, const PlanRequest& request,
+                       const PlanProgress& progress, const std::function<double()>& elapsed,
+                       const PlanResult* resume, RejectionTally& tally) {
   const PlanSettings& s = request.settings;
   const int total = s.grasps ? *s.grasps : s.max_samples;
   const int round = s.diagnose_after > 0 ? s.diagnose_after : 500;
   const double share = s.sample_near_good_rolls ? kNearShare : 0.0;
-  std::vector<GraspResult> all;
-  std::vector<double> good_rolls;
+  Sampled out;
+  // the rejection kinds of round 0 (for the diagnosis) and whether it had a usable grasp
+  std::mutex kinds_mutex;
+  std::set<std::string> round0_kinds;
+  bool round0_usable = false;
+  if (resume) {
+    out.end = resume->summary.samples;
+    for (const GraspResult& g : resume->grasps) {
+      if (g.usable()) {
+        out.usable.push_back(g);
+        if (g.id < round) round0_usable = true;
+      } else if (g.id < round) {
+        round0_kinds.insert(RejectionKind(g.rejection));
+      }
+    }
+    std::sort(out.usable.begin(), out.usable.end(),
+              [](const GraspResult& x, const GraspResult& y) { return x.id < y.id; });
+  }
   const std::function<Planner::Worker()> make = [&] { return planner.MakeWorker(); };
-  while (static_cast<int>(all.size()) < total) {
-    const int offset = static_cast<int>(all.size());
+  while (out.end < total) {
+    const int round_start = out.end / round * round;
+    const int round_end = std::min(round_start + round, total);
+    std::vector<double> good_rolls;  // of the rounds before this one, in id order
+    for (const GraspResult& g : out.usable)
+      if (g.id < round_start) good_rolls.push_back(g.roll);
     MapSettings map;
-    map.max_count = std::min(round, total - offset);
+    map.first = out.end;
+    map.max_count = round_end;
     if (s.time_s) {
       map.time_budget_s = *s.time_s - elapsed();
       if (*map.time_budget_s <= 0) break;
     }
     map.threads = s.threads;
     map.cancel = s.cancel;
-    if (progress) map.progress = [&](int done, double) { progress(offset + done, elapsed()); };
-    const std::function<GraspResult(Planner::Worker&, int)> run = [&](Planner::Worker& w, int i) {
-      const int index = offset + i;
-      return planner.RunSampleWithRoll(
+    if (progress) map.progress = [&](int done, double) { progress(done, elapsed()); };
+    const std::function<std::optional<GraspResult>(Planner::Worker&, int)> run =
+        [&](Planner::Worker& w, int index) -> std::optional<GraspResult> {
+      GraspResult g = planner.RunSampleWithRoll(
           w, index, DrawSampleNear(s.seed, index, good_rolls, share, kNearSpread).roll);
-    };
-    std::vector<GraspResult> batch = DeterministicMap(map, make, run);
-    const bool full = static_cast<int>(batch.size()) == map.max_count;
-    for (GraspResult& g : batch) {
-      if (g.usable()) good_rolls.push_back(g.roll);
-      all.push_back(std::move(g));
-    }
-    if (offset == 0 && s.diagnose_after > 0 && static_cast<int>(all.size()) == s.diagnose_after) {
-      if (std::optional<std::string> d = DiagnoseRejections(all, request.grip)) {
-        *diagnosis = *d;
-        break;
+      if (index < round) {
+        const std::lock_guard<std::mutex> lock(kinds_mutex);
+        if (g.usable()) round0_usable = true;
+        else round0_kinds.insert(RejectionKind(g.rejection));
       }
+      if (g.usable()) return g;
+      tally.Add(std::move(g));
+      return std::nullopt;
+    };
+    FilteredMap<GraspResult> batch = DeterministicFilterMap(map, make, run);
+    for (GraspResult& g : batch.kept) out.usable.push_back(std::move(g));
+    out.end = batch.end;
+    if (batch.cancelled) {
+      out.cancelled = true;
+      break;
     }
-    if (!full) break;  // out of time
+    if (batch.end < round_end) break;  // out of time
+    if (round_start == 0 && s.diagnose_after > 0 && round_end == s.diagnose_after &&
+        !round0_usable && round0_kinds.size() == 1) {
+      out.diagnosis = DiagnoseRejectionKind(*round0_kinds.begin(), s.diagnose_after, request.grip);
+      break;
+    }
   }
-  return all;
+  return out;
 }
 
 // the task quality of the leaders of the first task_quality_groups groups, on the plan's threads
@@ -294,7 +344,7 @@ void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ra
 }  // namespace
 
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
-                const PlanProgress& progress) {
+                const PlanProgress& progress, const PlanControl& control) {
   const PlanSettings& s = request.settings;
   if (!s.grasps && !s.time_s)
     throw InputError("plan: give a number of grasps or a time budget (neither was set)");
@@ -309,6 +359,10 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   const Planner planner(request, hand);
+  if (control.resume && !(control.resume->approach.p_W - planner.approach().p_W).isZero(1e-9))
+    throw InputError("plan --resume: the approach point is not the earlier run's (was " +
+                     FormatPoint(planner.approach().p_W) + ", expected " +
+                     FormatPoint(control.resume->approach.p_W) + ")");
   PlanResult result;
   result.approach = planner.approach();
   if (std::optional<std::string> d = DiagnoseRequest(request, hand, planner.approach())) {
@@ -316,13 +370,23 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
     result.summary.seconds = elapsed();
     return result;
   }
-  std::string diagnosis;
-  result.grasps = SampleInRounds(planner, request, progress, elapsed, &diagnosis);
+  // usable grasps are kept, rejected ones counted with a few examples (flat memory)
+  RejectionTally tally(s.rejected_examples);
+  if (control.resume) {
+    std::vector<GraspResult> rejected;
+    for (const GraspResult& g : control.resume->grasps)
+      if (!g.usable()) rejected.push_back(g);
+    tally.Restore(control.resume->summary, rejected);
+  }
+  Sampled sampled = SampleInRounds(planner, request, progress, elapsed, control.resume, tally);
+  result.grasps = std::move(sampled.usable);
+  for (GraspResult& g : tally.examples()) result.grasps.push_back(std::move(g));
   RankGrasps(result.grasps, s.rank_by);
   GroupGrasps(result.grasps, hand.size().length_m, s.group_distance);
   if (s.rank_by != RankBy::kTask) ScoreTaskOfLeaders(request, result.grasps);
-  result.summary = Summarize(result.grasps);
-  result.summary.diagnosis = diagnosis;
+  result.summary = SummarizeKept(result.grasps, tally, sampled.end);
+  result.summary.diagnosis = sampled.diagnosis;
+  result.summary.interrupted = sampled.cancelled;
   result.summary.seconds = elapsed();
   return result;
 }
