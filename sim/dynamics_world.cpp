@@ -1,6 +1,11 @@
 #include "sim/dynamics_world.h"
 
 #include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -55,6 +60,42 @@ std::vector<Plane> HullPlanes(const std::vector<Vector3d>& points) {
   return planes;
 }
 
+// Torque of a drive at angle q (see JointAxis::Drive) and the motor velocity that applies it.
+struct DriveCommand {
+  double torque, velocity;
+};
+DriveCommand Command(const JointAxis::Drive& d, double angle) {
+  const double tau =
+      std::clamp(d.feedforward + d.stiffness * (d.target - angle), -d.max_effort, d.max_effort);
+  return {tau, tau / (d.stiffness * d.time_constant_s)};
+}
+
+void CheckDrive(const JointAxis::Drive& d) {
+  if (!(std::isfinite(d.target) && std::isfinite(d.feedforward) && d.stiffness > 0 &&
+        d.max_effort >= 0 && std::isfinite(d.stiffness) && std::isfinite(d.max_effort) &&
+        d.time_constant_s > 0)) {
+    throw InputError("joint drive should have a finite target and feed-forward, a positive "
+                     "stiffness and time constant, and a max effort >= 0");
+  }
+}
+
+// The compound of a body's primitives (children owned by `children`).
+std::unique_ptr<btCompoundShape> Compound(const std::vector<BodyShape>& shapes,
+                                          std::vector<std::unique_ptr<btCollisionShape>>& children) {
+  auto compound = std::make_unique<btCompoundShape>();
+  for (const BodyShape& s : shapes) {
+    CheckPose(s.X_BS, "body shape pose X_BS");
+    children.push_back(MakeBulletShape(s.shape));
+    compound->addChildShape(ToBt(s.X_BS), children.back().get());
+  }
+  return compound;
+}
+
+btQuaternion ToBtQuaternion(const Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
 }  // namespace
 
 struct DynamicsWorld::Impl {
@@ -63,6 +104,12 @@ struct DynamicsWorld::Impl {
     btCollisionShape* shape_view = nullptr;  // shape, or a shared static mesh shape
     std::vector<std::unique_ptr<btCollisionShape>> children;
     std::unique_ptr<btRigidBody> body;
+    // an articulation's base (link -1) or link: its multibody, and its collider if it has shapes
+    btMultiBody* multibody = nullptr;
+    int link = -1;
+    std::unique_ptr<btMultiBodyLinkCollider> collider;
+    double mass = 0;
+    Vector3d accel_W = Vector3d::Zero();  // articulation parts: applied as a force every step
     std::shared_ptr<const CollisionMesh> mesh;  // static mesh bodies
     Isometry3d X_WM = Isometry3d::Identity();
     std::vector<Plane> planes;                   // hull bodies, body frame
@@ -72,21 +119,39 @@ struct DynamicsWorld::Impl {
     std::unique_ptr<btGeneric6DofSpring2Constraint> constraint;
     std::array<std::optional<JointAxis::Drive>, 3> drives;  // angular axes
   };
+  struct Motor {
+    std::unique_ptr<btMultiBodyJointMotor> motor;
+    JointAxis::Drive drive;
+  };
+  struct Articulation {
+    std::unique_ptr<btMultiBody> multibody;
+    std::vector<Motor> motors;
+  };
 
   DynamicsParams params;
   // declared in creation order: destroyed in reverse (bodies and joints before the world)
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   std::vector<Body> bodies;
   std::vector<Joint> joints;
+  std::vector<Articulation> articulations;
   double time = 0;
+  // scratch of btMultiBody::forwardKinematics
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
 
   ~Impl() {
     for (Joint& j : joints) world.removeConstraint(j.constraint.get());
-    for (Body& b : bodies) world.removeRigidBody(b.body.get());
+    for (Articulation& a : articulations)
+      for (Motor& m : a.motors) world.removeMultiBodyConstraint(m.motor.get());
+    for (Body& b : bodies) {
+      if (b.body) world.removeRigidBody(b.body.get());
+      if (b.collider) world.removeCollisionObject(b.collider.get());
+    }
+    for (Articulation& a : articulations) world.removeMultiBody(a.multibody.get());
   }
 
   const Body& at(int index, const char* what) const {
@@ -116,8 +181,15 @@ struct DynamicsWorld::Impl {
     b.body->setUserIndex(index);
     world.addRigidBody(b.body.get(), group, mask);
     b.body->setGravity(btVector3(0, 0, 0));
+    b.mass = mass;
     bodies.push_back(std::move(b));
     return index;
+  }
+
+  // The pose of an articulation part (its cached transform after the last forward kinematics).
+  static btTransform PartPose(const Body& b) {
+    return b.link < 0 ? b.multibody->getBaseWorldTransform()
+                      : b.multibody->getLink(b.link).m_cachedWorldTransform;
   }
 };
 
@@ -188,13 +260,7 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     b.shape = std::move(hull);
   } else {
     if (p.shapes.empty()) throw InputError("body should have a shape or a hull (had neither)");
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const BodyShape& s : p.shapes) {
-      CheckPose(s.X_BS, "body shape pose X_BS");
-      b.children.push_back(MakeBulletShape(s.shape));
-      compound->addChildShape(ToBt(s.X_BS), b.children.back().get());
-    }
-    b.shape = std::move(compound);
+    b.shape = Compound(p.shapes, b.children);
   }
   return impl_->Add(std::move(b), p.mass, p.inertia_B, p.X_WB, p.friction, p.group, p.mask);
 }
@@ -214,7 +280,10 @@ int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
 
 int DynamicsWorld::AddJoint(const JointParams& p) {
   const Impl::Body& child = impl_->at(p.child, "joint child");
-  if (p.parent != -1) impl_->at(p.parent, "joint parent");
+  if (p.parent != -1 && impl_->at(p.parent, "joint parent").multibody)
+    throw InputError("joint parent should be a rigid body (was part of an articulation)");
+  if (child.multibody)
+    throw InputError("joint child should be a rigid body (was part of an articulation)");
   if (p.parent == p.child) throw InputError("joint parent and child should differ (were equal)");
   CheckPose(p.X_WJ, "joint frame X_WJ");
   const btTransform X_WJ = ToBt(p.X_WJ);
@@ -248,12 +317,7 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
     if (ax.drive) {
       if (axis < 3) throw InputError("joint drive should drive an angular axis 3-5 (was linear)");
       const JointAxis::Drive& d = *ax.drive;
-      if (!(std::isfinite(d.target) && std::isfinite(d.feedforward) && d.stiffness > 0 &&
-            d.max_effort >= 0 && std::isfinite(d.stiffness) && std::isfinite(d.max_effort) &&
-            d.time_constant_s > 0)) {
-        throw InputError("joint drive should have a finite target and feed-forward, a positive "
-                         "stiffness and time constant, and a max effort >= 0");
-      }
+      CheckDrive(d);
       c.enableMotor(axis, true);
       c.setServo(axis, false);
       c.setTargetVelocity(axis, 0);
@@ -266,10 +330,103 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
   return static_cast<int>(impl_->joints.size()) - 1;
 }
 
+int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
+  const BodyParams& base = a.base;
+  if (!base.hull_B.empty() || !(std::isfinite(base.mass) && base.mass > 0))
+    throw InputError("articulation base should be a dynamic body of primitives (mass > 0, no hull)");
+  if (!(base.inertia_B.allFinite() && (base.inertia_B.array() > 0).all())) {
+    std::ostringstream s;
+    s << "articulation base principal moments should be positive (were "
+      << base.inertia_B.transpose() << ")";
+    throw InputError(s.str());
+  }
+  if (!(std::isfinite(base.friction) && base.friction >= 0))
+    throw InputError("articulation friction should be a number >= 0");
+  CheckPose(base.X_WB, "articulation base pose X_WB");
+  const int n = static_cast<int>(a.links.size());
+  for (int i = 0; i < n; ++i) {
+    const ArticulationLink& l = a.links[i];
+    std::ostringstream s;
+    if (l.parent < -1 || l.parent >= i)
+      s << "articulation link " << i << " parent should be -1 or an earlier link (was " << l.parent
+        << ")";
+    else if (!(std::isfinite(l.mass) && l.mass > 0 && l.inertia_L.allFinite() &&
+               (l.inertia_L.array() > 0).all()))
+      s << "articulation link " << i << " should have a positive mass and moments (were " << l.mass
+        << " kg, " << l.inertia_L.transpose() << ")";
+    else if (!(l.axis_L.allFinite() && std::abs(l.axis_L.norm() - 1) < 1e-9))
+      s << "articulation link " << i << " axis should be a unit vector (was "
+        << l.axis_L.transpose() << ")";
+    if (!s.str().empty()) throw InputError(s.str());
+    CheckPose(l.X_WL, "articulation link pose X_WL");
+    if (l.drive) CheckDrive(*l.drive);
+  }
+  Impl& m = *impl_;
+  Impl::Articulation art;
+  art.multibody = std::make_unique<btMultiBody>(n, base.mass, ToBt(base.inertia_B), false, false);
+  btMultiBody& mb = *art.multibody;
+  const auto frame = [&](int parent) -> const Isometry3d& {
+    return parent < 0 ? base.X_WB : a.links[parent].X_WL;
+  };
+  for (int i = 0; i < n; ++i) {
+    const ArticulationLink& l = a.links[i];
+    const Isometry3d& X_WP = frame(l.parent);
+    const Matrix3d R_LP = l.X_WL.linear().transpose() * X_WP.linear();
+    const Vector3d p_P = X_WP.linear().transpose() * (l.X_WL.translation() - X_WP.translation());
+    mb.setupRevolute(i, l.mass, ToBt(l.inertia_L), l.parent, ToBtQuaternion(R_LP), ToBt(l.axis_L),
+                     ToBt(p_P), btVector3(0, 0, 0), true);
+  }
+  mb.finalizeMultiDof();
+  mb.setBaseWorldTransform(ToBt(base.X_WB));
+  mb.setLinearDamping(0);
+  mb.setAngularDamping(0);
+  mb.setCanSleep(false);
+  mb.setHasSelfCollision(false);
+  mb.setUseGyroTerm(true);
+  m.world.addMultiBody(&mb, base.group, base.mask);
+  mb.forwardKinematics(m.scratch_q, m.scratch_v);
+  // bodies: the base, then the links, each with a collider when it has shapes
+  const int first = static_cast<int>(m.bodies.size());
+  for (int i = -1; i < n; ++i) {
+    const std::vector<BodyShape>& shapes = i < 0 ? base.shapes : a.links[i].shapes;
+    Impl::Body b;
+    b.multibody = &mb;
+    b.link = i;
+    b.mass = i < 0 ? base.mass : a.links[i].mass;
+    if (!shapes.empty()) {
+      b.shape = Compound(shapes, b.children);
+      b.collider = std::make_unique<btMultiBodyLinkCollider>(&mb, i);
+      b.collider->setCollisionShape(b.shape.get());
+      b.collider->setWorldTransform(Impl::PartPose(b));
+      b.collider->setFriction(base.friction);
+      b.collider->setRestitution(0);
+      b.collider->setRollingFriction(0);
+      b.collider->setActivationState(DISABLE_DEACTIVATION);
+      b.collider->setUserIndex(static_cast<int>(m.bodies.size()));
+      m.world.addCollisionObject(b.collider.get(), base.group, base.mask);
+      if (i < 0) mb.setBaseCollider(b.collider.get());
+      else mb.getLink(i).m_collider = b.collider.get();
+    }
+    m.bodies.push_back(std::move(b));
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!a.links[i].drive) continue;
+    Impl::Motor motor;
+    motor.drive = *a.links[i].drive;
+    motor.motor = std::make_unique<btMultiBodyJointMotor>(&mb, i, 0.0, 0.0);
+    m.world.addMultiBodyConstraint(motor.motor.get());
+    art.motors.push_back(std::move(motor));
+  }
+  m.articulations.push_back(std::move(art));
+  return first;
+}
+
 void DynamicsWorld::SetBodyAcceleration(int index, const Vector3d& a_W) {
   impl_->at(index, "accelerated body");
   if (!a_W.allFinite()) throw InputError("body acceleration should be finite (was not)");
-  impl_->bodies[index].body->setGravity(ToBt(a_W));
+  Impl::Body& b = impl_->bodies[index];
+  if (b.multibody) b.accel_W = a_W;
+  else b.body->setGravity(ToBt(a_W));
 }
 
 void DynamicsWorld::SetBodyTorque(int index, const Vector3d& tau_W) {
@@ -278,14 +435,33 @@ void DynamicsWorld::SetBodyTorque(int index, const Vector3d& tau_W) {
   impl_->bodies[index].torque_W = tau_W;
 }
 
-double DynamicsWorld::BodyMass(int index) const {
-  const btRigidBody& b = *impl_->at(index, "body").body;
-  return b.getInvMass() > 0 ? 1 / b.getInvMass() : 0;
-}
+double DynamicsWorld::BodyMass(int index) const { return impl_->at(index, "body").mass; }
 
 void DynamicsWorld::Step() {
-  for (Impl::Body& b : impl_->bodies)
-    if (!b.torque_W.isZero()) b.body->applyTorque(ToBt(b.torque_W));
+  const double dt = impl_->params.timestep_s;
+  for (Impl::Body& b : impl_->bodies) {
+    if (!b.multibody) {
+      if (!b.torque_W.isZero()) b.body->applyTorque(ToBt(b.torque_W));
+      continue;
+    }
+    // articulation parts: the acceleration field and torque as external loads of this step
+    if (b.link < 0) {
+      b.multibody->addBaseForce(ToBt(b.mass * b.accel_W));
+      b.multibody->addBaseTorque(ToBt(b.torque_W));
+    } else {
+      b.multibody->addLinkForce(b.link, ToBt(b.mass * b.accel_W));
+      b.multibody->addLinkTorque(b.link, ToBt(b.torque_W));
+    }
+  }
+  // articulation drives: the torque through the joint motor (at most |tau| this step)
+  for (Impl::Articulation& a : impl_->articulations) {
+    for (Impl::Motor& m : a.motors) {
+      const int link = m.motor->getLinkA();
+      const DriveCommand c = Command(m.drive, a.multibody->getJointPos(link));
+      m.motor->setVelocityTarget(c.velocity, 1);
+      m.motor->setMaxAppliedImpulse(std::abs(c.torque) * dt);
+    }
+  }
   // joint drives: the torque of each driven axis, applied through Bullet's motor
   for (Impl::Joint& j : impl_->joints) {
     bool any = false;
@@ -294,27 +470,30 @@ void DynamicsWorld::Step() {
     j.constraint->calculateTransforms();
     for (int k = 0; k < 3; ++k) {
       if (!j.drives[k]) continue;
-      const JointAxis::Drive& d = *j.drives[k];
       // Bullet's angle and motor velocity are the parent's turn relative to the child: negated,
       // so that positive is the child's turn about +x, +y, +z of J
-      const double angle = -j.constraint->getAngle(k);
-      const double tau = std::clamp(d.feedforward + d.stiffness * (d.target - angle),
-                                    -d.max_effort, d.max_effort);
-      j.constraint->setTargetVelocity(3 + k, -tau / (d.stiffness * d.time_constant_s));
-      j.constraint->setMaxMotorForce(3 + k, std::abs(tau));
+      const DriveCommand c = Command(*j.drives[k], -j.constraint->getAngle(k));
+      j.constraint->setTargetVelocity(3 + k, -c.velocity);
+      j.constraint->setMaxMotorForce(3 + k, std::abs(c.torque));
     }
   }
-  const double dt = impl_->params.timestep_s;
   impl_->world.stepSimulation(dt, 0, dt);
+  // the links' cached poses, read by BodyPose
+  for (Impl::Articulation& a : impl_->articulations)
+    a.multibody->forwardKinematics(impl_->scratch_q, impl_->scratch_v);
   impl_->time += dt;
 }
 
 Isometry3d DynamicsWorld::BodyPose(int index) const {
-  return ToEigen(impl_->at(index, "body").body->getCenterOfMassTransform());
+  const Impl::Body& b = impl_->at(index, "body");
+  return ToEigen(b.multibody ? Impl::PartPose(b) : b.body->getCenterOfMassTransform());
 }
 
 Vector3d DynamicsWorld::BodyVelocity(int index) const {
-  return ToEigen(impl_->at(index, "body").body->getLinearVelocity());
+  const Impl::Body& b = impl_->at(index, "body");
+  if (!b.multibody) return ToEigen(b.body->getLinearVelocity());
+  if (b.link < 0) return ToEigen(b.multibody->getBaseVel());
+  throw InputError("body velocity is known for rigid bodies and articulation bases (was a link)");
 }
 
 double DynamicsWorld::JointPosition(int joint, int axis) const {
@@ -327,6 +506,13 @@ double DynamicsWorld::JointPosition(int joint, int axis) const {
   btGeneric6DofSpring2Constraint& c = *impl_->joints[joint].constraint;
   c.calculateTransforms();
   return axis < 3 ? c.getRelativePivotPosition(axis) : -c.getAngle(axis - 3);
+}
+
+double DynamicsWorld::LinkJointAngle(int index) const {
+  const Impl::Body& b = impl_->at(index, "articulation link");
+  if (!b.multibody || b.link < 0)
+    throw InputError("joint angle should be asked of an articulation link (was another body)");
+  return b.multibody->getJointPos(b.link);
 }
 
 std::vector<std::pair<int, int>> DynamicsWorld::TouchingPairs(double max_distance) const {

@@ -3,7 +3,10 @@
 // appears here. Bodies are compounds of convex primitives or one convex hull; static bodies may
 // also be an exact triangle mesh (the CollisionMesh's BVH, shared read-only between worlds).
 // Joints tie a body to another body (or to the world) with six axes in a joint frame J, each
-// locked, free within a range, sprung, or turned by a torque-limited PD drive.
+// locked, free within a range, sprung, or turned by a torque-limited PD drive. An articulation
+// is a tree of bodies on a floating base joined by revolute joints in reduced coordinates
+// (Featherstone's algorithm: its joints cannot drift apart, whatever the mass ratios), each
+// joint optionally turned by a torque-limited drive.
 //
 //   sim::DynamicsWorld w({.timestep_s = 1.0 / 240});
 //   const int part = w.AddStaticMesh(mesh, X_WM, 0.5);
@@ -86,6 +89,25 @@ struct JointParams {
   std::array<JointAxis, 6> axes;
 };
 
+/// One link of an articulation: a body hinged to its parent by a revolute joint through the
+/// link's origin. Its frame L (at joint angle 0) is at its centre of mass with principal axes.
+struct ArticulationLink {
+  int parent = -1;  ///< -1: the base; else an earlier link of the same articulation
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();  ///< the link's frame at angle 0
+  Eigen::Vector3d axis_L = Eigen::Vector3d::UnitX();  ///< joint axis (unit, L); q > 0 turns L about it
+  double mass = 0;                                    ///< kg, > 0
+  Eigen::Vector3d inertia_L = Eigen::Vector3d::Zero();  ///< principal moments (kg m^2), > 0
+  std::vector<BodyShape> shapes;  ///< collision shapes in L (none: the link does not collide)
+  std::optional<JointAxis::Drive> drive;  ///< as JointAxis::Drive, angle = this joint's q
+};
+
+/// An articulation: a floating base (a dynamic compound body: `base.hull_B` must be empty) and
+/// its links; friction, group and mask of the links are the base's.
+struct ArticulationParams {
+  BodyParams base;
+  std::vector<ArticulationLink> links;
+};
+
 /// A world of rigid bodies, static meshes and joints, stepped with a fixed time step.
 class DynamicsWorld {
  public:
@@ -105,6 +127,10 @@ class DynamicsWorld {
                     double friction, int group = 1, int mask = -1);
   /// Adds a joint; returns its index. Throws InputError on a bad body index or pose.
   int AddJoint(const JointParams& joint);
+  /// Adds an articulation; returns the body index of its base; link i is body base + 1 + i.
+  /// Throws InputError on a static or hull base, a link whose parent is not an earlier link, a
+  /// non-positive link mass or moment, a non-unit axis, a bad pose or a bad drive.
+  int AddArticulation(const ArticulationParams& articulation);
 
   /// Uniform acceleration field on body `index` (m/s^2, W), e.g. gravity; 0 at the start.
   void SetBodyAcceleration(int index, const Eigen::Vector3d& a_W);
@@ -121,6 +147,9 @@ class DynamicsWorld {
   Eigen::Vector3d BodyVelocity(int index) const;
   /// Current angle or offset of axis `axis` (0-5) of joint `joint`.
   double JointPosition(int joint, int axis) const;
+  /// Current angle (rad) of the joint of articulation link body `index`. Throws InputError for
+  /// a body that is not an articulation link.
+  double LinkJointAngle(int index) const;
   /// Pairs of bodies (a < b) whose contact manifolds hold a point closer than `max_distance`
   /// (m; negative = penetrating) after the last step.
   std::vector<std::pair<int, int>> TouchingPairs(double max_distance) const;

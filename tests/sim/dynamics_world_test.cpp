@@ -76,5 +76,80 @@ TEST(DynamicsWorld, DriveTurnsTheChildToItsTargetAboutTheJointAxis) {
   EXPECT_NEAR(turn.angle(), 0.3, 1e-3);
   EXPECT_NEAR(turn.axis().dot(Vector3d(0, 0, -1)), 1.0, 1e-6);
 }
+// A base capsule with one capsule link hinged about its own x axis 3 cm along +y of the base.
+ArticulationParams Arm(double height) {
+  ArticulationParams a;
+  a.base = Capsule(height);
+  ArticulationLink l;
+  l.X_WL = At(Vector3d(0, 0.03, height));
+  l.axis_L = Vector3d::UnitX();
+  l.mass = 0.02;
+  l.inertia_L = Vector3d(2e-5, 2e-5, 2e-5);
+  l.shapes = a.base.shapes;
+  a.links.push_back(l);
+  return a;
+}
+
+TEST(DynamicsWorld, ArticulationMovesAsOneBodyUnderAnAccelerationFieldOnEveryPart) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const int base = w.AddArticulation(Arm(0.5));
+  const Vector3d a(0, 0, -2.0);
+  w.SetBodyAcceleration(base, a);
+  w.SetBodyAcceleration(base + 1, a);
+  for (int s = 0; s < 240; ++s) w.Step();
+  // free fall for 1 s (semi-implicit Euler: a t^2 (n + 1) / (2 n) with n = 240 steps)
+  const double fall = 0.5 * 2.0 * (241.0 / 240.0);
+  EXPECT_NEAR(w.BodyPose(base).translation().z(), 0.5 - fall, 1e-6);
+  EXPECT_NEAR(w.BodyPose(base + 1).translation().z(), 0.5 - fall, 1e-6);
+  EXPECT_NEAR(w.BodyPose(base + 1).translation().y(), 0.03, 1e-9);  // the joint did not turn
+  EXPECT_NEAR(w.LinkJointAngle(base + 1), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(w.BodyMass(base + 1), 0.02);
+}
+
+TEST(DynamicsWorld, ArticulationDriveTurnsTheLinkToWhereItsTorqueVanishes) {
+  DynamicsWorld w({1.0 / 240, 20});
+  ArticulationParams a = Arm(0.5);
+  // tau = 0.05 + 0.5 (0.2 - q) vanishes at q = 0.3 (no load: the base is free, the link light)
+  a.links[0].drive = JointAxis::Drive{0.2, 0.05, 0.5, 1.0, 0.02};
+  const int base = w.AddArticulation(a);
+  for (int s = 0; s < 480; ++s) w.Step();
+  EXPECT_NEAR(w.LinkJointAngle(base + 1), 0.3, 2e-3);
+  const Eigen::AngleAxisd turn(w.BodyPose(base).linear().transpose() *
+                               w.BodyPose(base + 1).linear());
+  EXPECT_NEAR(turn.angle(), 0.3, 2e-3);
+  EXPECT_NEAR(turn.axis().x(), 1.0, 1e-6);
+}
+
+TEST(DynamicsWorld, ArticulationLinkRestsOnAStaticMesh) {
+  DynamicsWorld w({1.0 / 240, 20});
+  w.AddStaticMesh(CollisionMesh::Build(Box(0.1, 0.05)), Isometry3d::Identity(), 0.5);
+  const int base = w.AddArticulation(Arm(0.08));
+  for (int b : {base, base + 1}) w.SetBodyAcceleration(b, Vector3d(0, 0, -9.81));
+  for (int s = 0; s < 480; ++s) w.Step();
+  // both capsules (radius 1 cm) lie on the top face z = 0.05
+  EXPECT_NEAR(w.BodyPose(base).translation().z(), 0.06, 1e-3);
+  EXPECT_NEAR(w.BodyPose(base + 1).translation().z(), 0.06, 1e-3);
+  const auto pairs = w.TouchingPairs(0.5e-3);
+  EXPECT_EQ(pairs.size(), 2u);
+}
+
+TEST(DynamicsWorld, RejectsAnArticulationLinkWhoseParentComesLater) {
+  DynamicsWorld w({1.0 / 240, 20});
+  ArticulationParams a = Arm(0.5);
+  a.links[0].parent = 0;
+  try {
+    w.AddArticulation(a);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("link 0 parent"), std::string::npos) << e.what();
+  }
+  a = Arm(0.5);
+  a.links[0].axis_L = Vector3d(1, 1, 0);
+  EXPECT_THROW(w.AddArticulation(a), InputError);
+  a = Arm(0.5);
+  a.base.mass = 0;
+  EXPECT_THROW(w.AddArticulation(a), InputError);
+}
+
 }  // namespace
 }  // namespace graspsim::sim
