@@ -165,13 +165,14 @@ struct DynamicsWorld::Impl {
   }
 
   int Add(Body b, double mass, const Vector3d& inertia, const Isometry3d& X_WB, double friction,
-          int group, int mask) {
+          double spinning_friction, int group, int mask) {
     if (!b.shape_view) b.shape_view = b.shape.get();
     btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, b.shape_view, ToBt(inertia));
     ci.m_startWorldTransform = ToBt(X_WB);
     ci.m_restitution = 0;
     ci.m_friction = friction;
     ci.m_rollingFriction = 0;
+    ci.m_spinningFriction = spinning_friction;
     ci.m_linearDamping = 0;
     ci.m_angularDamping = 0;
     b.body = std::make_unique<btRigidBody>(ci);
@@ -230,9 +231,11 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
       << p.inertia_B.transpose() << ")";
     throw InputError(s.str());
   }
-  if (!(std::isfinite(p.friction) && p.friction >= 0)) {
+  if (!(std::isfinite(p.friction) && p.friction >= 0 && std::isfinite(p.spinning_friction) &&
+        p.spinning_friction >= 0)) {
     std::ostringstream s;
-    s << "body friction should be a number >= 0 (was " << p.friction << ")";
+    s << "body friction and spinning friction should be numbers >= 0 (were " << p.friction << ", "
+      << p.spinning_friction << ")";
     throw InputError(s.str());
   }
   CheckPose(p.X_WB, "body pose X_WB");
@@ -262,11 +265,13 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     if (p.shapes.empty()) throw InputError("body should have a shape or a hull (had neither)");
     b.shape = Compound(p.shapes, b.children);
   }
-  return impl_->Add(std::move(b), p.mass, p.inertia_B, p.X_WB, p.friction, p.group, p.mask);
+  return impl_->Add(std::move(b), p.mass, p.inertia_B, p.X_WB, p.friction, p.spinning_friction,
+                    p.group, p.mask);
 }
 
 int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
-                                 const Isometry3d& X_WM, double friction, int group, int mask) {
+                                 const Isometry3d& X_WM, double friction, int group, int mask,
+                                 double spinning_friction) {
   if (!mesh) throw InputError("static mesh should not be null (was null)");
   CheckPose(X_WM, "static mesh pose X_WM");
   Impl::Body b;
@@ -275,7 +280,8 @@ int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
   b.shape_view = const_cast<btScaledBvhTriangleMeshShape*>(mesh->impl().shape.get());
   b.mesh = std::move(mesh);
   b.X_WM = X_WM;
-  return impl_->Add(std::move(b), 0, Vector3d::Zero(), X_WM, friction, group, mask);
+  return impl_->Add(std::move(b), 0, Vector3d::Zero(), X_WM, friction, spinning_friction, group,
+                    mask);
 }
 
 int DynamicsWorld::AddJoint(const JointParams& p) {
@@ -340,8 +346,9 @@ int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
       << base.inertia_B.transpose() << ")";
     throw InputError(s.str());
   }
-  if (!(std::isfinite(base.friction) && base.friction >= 0))
-    throw InputError("articulation friction should be a number >= 0");
+  if (!(std::isfinite(base.friction) && base.friction >= 0 &&
+        std::isfinite(base.spinning_friction) && base.spinning_friction >= 0))
+    throw InputError("articulation friction and spinning friction should be numbers >= 0");
   CheckPose(base.X_WB, "articulation base pose X_WB");
   const int n = static_cast<int>(a.links.size());
   for (int i = 0; i < n; ++i) {
@@ -385,7 +392,8 @@ int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
   mb.setUseGyroTerm(true);
   m.world.addMultiBody(&mb, base.group, base.mask);
   mb.forwardKinematics(m.scratch_q, m.scratch_v);
-  // bodies: the base, then the links, each with a collider when it has shapes
+  // bodies: the base, then the links, each with a collider; a link without shapes gets one that
+  // collides with nothing (Bullet solves a joint motor only in the island of a collider)
   const int first = static_cast<int>(m.bodies.size());
   for (int i = -1; i < n; ++i) {
     const std::vector<BodyShape>& shapes = i < 0 ? base.shapes : a.links[i].shapes;
@@ -393,17 +401,19 @@ int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
     b.multibody = &mb;
     b.link = i;
     b.mass = i < 0 ? base.mass : a.links[i].mass;
-    if (!shapes.empty()) {
-      b.shape = Compound(shapes, b.children);
+    {
+      if (shapes.empty()) b.shape = std::make_unique<btSphereShape>(1e-4);
+      else b.shape = Compound(shapes, b.children);
       b.collider = std::make_unique<btMultiBodyLinkCollider>(&mb, i);
       b.collider->setCollisionShape(b.shape.get());
       b.collider->setWorldTransform(Impl::PartPose(b));
       b.collider->setFriction(base.friction);
       b.collider->setRestitution(0);
       b.collider->setRollingFriction(0);
+      b.collider->setSpinningFriction(base.spinning_friction);
       b.collider->setActivationState(DISABLE_DEACTIVATION);
       b.collider->setUserIndex(static_cast<int>(m.bodies.size()));
-      m.world.addCollisionObject(b.collider.get(), base.group, base.mask);
+      m.world.addCollisionObject(b.collider.get(), base.group, shapes.empty() ? 0 : base.mask);
       if (i < 0) mb.setBaseCollider(b.collider.get());
       else mb.getLink(i).m_collider = b.collider.get();
     }

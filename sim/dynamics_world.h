@@ -51,6 +51,9 @@ struct BodyParams {
   Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();  ///< principal moments (kg m^2)
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double friction = 1;  ///< Coulomb coefficient; a contact's is the product of both bodies'
+  /// Torsional friction about the contact normal (a soft contact's patch): a contact resists
+  /// turning about its normal with up to (the product of both bodies' values) x its normal force.
+  double spinning_friction = 0;
   int group = 1;        ///< collision group bits
   int mask = -1;        ///< groups this body collides with (both sides must agree)
 };
@@ -102,7 +105,7 @@ struct ArticulationLink {
 };
 
 /// An articulation: a floating base (a dynamic compound body: `base.hull_B` must be empty) and
-/// its links; friction, group and mask of the links are the base's.
+/// its links; friction, spinning friction, group and mask of the links are the base's.
 struct ArticulationParams {
   BodyParams base;
   std::vector<ArticulationLink> links;
@@ -124,7 +127,7 @@ class DynamicsWorld {
   /// Adds a static exact triangle mesh at X_WM (the mesh's BVH is shared, not copied). Throws
   /// InputError on a null mesh or a bad pose.
   int AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh, const Eigen::Isometry3d& X_WM,
-                    double friction, int group = 1, int mask = -1);
+                    double friction, int group = 1, int mask = -1, double spinning_friction = 0);
   /// Adds a joint; returns its index. Throws InputError on a bad body index or pose.
   int AddJoint(const JointParams& joint);
   /// Adds an articulation; returns the body index of its base; link i is body base + 1 + i.

@@ -71,6 +71,7 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.pip_torque_nm, "pip_torque_nm");
   CheckNonNegative(p.dip_torque_nm, "dip_torque_nm");
   CheckNonNegative(p.other_torque_nm, "other_torque_nm");
+  CheckNonNegative(p.contact_patch_radius_m, "contact_patch_radius_m");
   if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.1)) {
     std::ostringstream s;
     s << "shake parameter bone_mass_fraction should be in (0, 0.1] (was "

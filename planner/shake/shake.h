@@ -6,10 +6,12 @@
 //
 // Exact mode (the default): the part is its exact triangle mesh, static (Bullet's BVH mesh, so
 // every planned contact lies on the surface the fingers touch, concave parts included), and the
-// hand is the body that moves: the palm carries the part's mass and inertia about the part's
-// centre of mass and feels the reversed gravity and shake. Fingers with a contact are bodies
-// driven at their joints by torque-limited position servos (the joint's strength, from
-// published human data), squeezing with the force a person would use for the part's weight.
+// hand is the body that moves: an articulation (Featherstone, reduced coordinates) whose palm
+// carries the part's mass and inertia about the part's centre of mass and feels the reversed
+// gravity and shake. Every DOF of a finger with a contact is a revolute joint driven by a
+// torque-limited position servo (the joint's strength, from published human data), squeezing
+// with the force a person would use for the part's weight; the skin's contacts are soft (they
+// resist turning about their normal).
 // Hull mode (the reference, the implementation before issue 11): the part is a dynamic convex
 // hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
@@ -39,13 +41,15 @@ struct ShakePart {
 };
 
 /// Which collision shape and hand model the test uses (see the top of this file). The default is
-/// the convex hull: the exact mode keeps every contact on the surface but its joint-driven hand
-/// still creeps round the part in Bullet's solver (README "Shake test"), so it is opt-in.
+/// the exact mesh with the articulated hand; the hull is the reference it replaced.
 enum class ShakeMode { kExactMesh, kConvexHull };
 
 /// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.
+/// The hull mode's time step (s): its contact springs are explicit in Bullet.
+inline constexpr double kHullTimestep = 1.0 / 480;
+
 struct ShakeParams {
-  ShakeMode mode = ShakeMode::kConvexHull;
+  ShakeMode mode = ShakeMode::kExactMesh;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
   double oscillation_s = 2.0;     ///< duration of the oscillation phase (0: none)
   double gravity = 9.81;          ///< magnitude (m/s^2)
@@ -55,9 +59,12 @@ struct ShakeParams {
   double slip_angle_rad = 0.17453292519943295;  ///< ... or it turns more than this
   double max_finger_force_n = 30; ///< hull mode: squeeze of each contact link's spring
   double mu = 0.5;                ///< Coulomb friction between hand and part
-  double timestep_s = 1.0 / 480;  ///< fixed step (the hull mode's springs need 1/480 s)
-  /// Constraint solver iterations per step (the palm-finger chains with contacts need ~40:
-  /// at 20 a squeezed ball creeps round in a fingertip grasp by degrees per 0.1 s).
+  /// Fixed step (s). The hull mode's springs need 1/480 s (kHullTimestep; a scene that picks the
+  /// hull without a time step gets it).
+  double timestep_s = 1.0 / 240;
+  /// Constraint solver iterations per step (the contacts of a many-fingered grasp on the
+  /// articulated hand need ~40: at 20 a ball held by the human hand's Spherical Grip turns
+  /// 10 deg within 2 s of gravity, measured).
   int solver_iterations = 40;
   double settle_s = 0.1;          ///< zero-gravity squeeze before each direction
   double ramp_s = 0.05;           ///< gravity ramps linearly from 0 over this time
@@ -82,6 +89,10 @@ struct ShakeParams {
   /// the hand as a whole has the part's mass; lighter bones make Bullet's iterative solver
   /// converge worse on the palm-bone chains). At most 0.1.
   double bone_mass_fraction = 0.05;
+  /// Radius (m) of the skin's contact patch (fingers are soft): a contact resists turning about
+  /// its normal with up to 2/3 mu a N (uniform pressure on a disc of radius a), so that two
+  /// opposing fingertips hold a part about the line between them. 0: point contacts.
+  double contact_patch_radius_m = 0.005;
 };
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm

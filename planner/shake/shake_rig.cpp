@@ -19,8 +19,6 @@ constexpr int kHandGroup = 2;
 constexpr double kHullMargin = 0.0005;
 // A joint chain whose DOFs all move less than this (rad) is rigid (e.g. finger metacarpals).
 constexpr double kRigidRange = 0.15;
-// Driven angular axes may leave the grasped angle by this much (rad) either way.
-constexpr double kAngleRange = 1.2;
 // A joint drive reaches its torque cap this far (rad) from the grasped angle.
 constexpr double kHoldSpan = 0.5;
 // Time constant of the joint drives (s).
@@ -70,21 +68,6 @@ bool IsAncestorOrSelf(const hand::HandModel& hand, int ancestor, int link) {
   return false;
 }
 
-// DOFs between a link and the nearest bone above it, proximal first; *parent_bone receives it.
-std::vector<int> JointChain(const hand::HandModel& hand, int link, int* parent_bone) {
-  std::vector<int> chain;
-  int l = link;
-  while (true) {
-    const int d = hand.links()[l].parent_dof;
-    if (d < 0) break;
-    chain.insert(chain.begin(), d);
-    l = hand.dofs()[d].parent_link;
-    if (hand.links()[l].bone || hand.links()[l].parent_dof < 0) break;
-  }
-  *parent_bone = l;
-  return chain;
-}
-
 }  // namespace
 
 double JointTorqueLimit(const std::string& joint, const ShakeParams& p) {
@@ -99,45 +82,43 @@ double JointTorqueLimit(const std::string& joint, const ShakeParams& p) {
 Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
                   const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p) {
   Rig rig;
+  // the part's spinning friction is mu, the hand's the patch's lever: their product is the
+  // soft contact's torsional friction
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
-                                 kHandGroup);
+                                 kHandGroup, p.mu);
   const int n = hand.num_links();
-  // which links become bodies of their own: bones with shapes of a finger that has a contact,
-  // moved by a chain of DOFs with some range
-  std::vector<bool> contact_finger_link(n, false);
+  // fingers with a contact move; the palm and the other fingers are one rigid body
+  std::vector<bool> moving_finger(n, false);
   for (const ContactLink& c : grasp.links) {
     const std::string& finger = hand.links()[c.link].finger;
     if (c.link == 0 || finger == "palm") continue;
     for (int l = 0; l < n; ++l)
-      if (hand.links()[l].finger == finger) contact_finger_link[l] = true;
+      if (hand.links()[l].finger == finger) moving_finger[l] = true;
   }
-  std::vector<int> owner(n, 0);  // link whose body holds link l (0: the palm)
-  std::vector<std::vector<int>> chain(n);
-  std::vector<int> chain_parent(n, 0);
+  // a link is an articulation link of its own when its DOF has range (not a metacarpal's few
+  // degrees); otherwise it is welded to the body that holds its parent
+  std::vector<int> owner(n, 0);  // link whose body holds link l (0: the palm, the base)
   for (int l = 1; l < n; ++l) {
     const hand::Link& link = hand.links()[l];
-    owner[l] = owner[link.parent_link];
-    if (!link.bone || link.shapes.empty() || !contact_finger_link[l]) continue;
-    int parent_bone = 0;
-    std::vector<int> dofs = JointChain(hand, l, &parent_bone);
-    double range = 0;
-    for (int d : dofs) range = std::max(range, hand.dofs()[d].upper - hand.dofs()[d].lower);
-    if (range < kRigidRange) continue;
-    owner[l] = l;
-    chain[l] = std::move(dofs);
-    chain_parent[l] = owner[parent_bone];
+    const hand::Dof& dof = hand.dofs()[link.parent_dof];
+    owner[l] = moving_finger[l] && dof.upper - dof.lower >= kRigidRange ? l
+                                                                         : owner[link.parent_link];
   }
-  // masses: each bone a small fraction of the part, the palm the rest (the hand weighs the part)
-  std::vector<double> bone_mass(n, 0);
-  double bones = 0;
+  // masses: each bone a small fraction of the part, the palm the rest (the hand weighs the part);
+  // the massless intermediate links of multi-DOF joints a thousandth of that
+  std::vector<double> mass(n, 0);
+  double links_mass = 0;
   for (int l = 1; l < n; ++l) {
     if (owner[l] != l) continue;
     double volume = 0;
-    for (const hand::LinkShape& s : hand.links()[l].shapes) volume += ShapeVolume(s.shape);
-    bone_mass[l] = std::min(p.link_density * volume, p.bone_mass_fraction * part.mass);
-    bones += bone_mass[l];
+    for (int k = 0; k < n; ++k)
+      if (owner[k] == l)
+        for (const hand::LinkShape& s : hand.links()[k].shapes) volume += ShapeVolume(s.shape);
+    const double bone = p.bone_mass_fraction * part.mass;
+    mass[l] = volume > 0 ? std::min(p.link_density * volume, bone) : 1e-3 * bone;
+    links_mass += mass[l];
   }
-  const double palm_mass = part.mass - bones;
+  const double palm_mass = part.mass - links_mass;
 
   // squeeze forces of the contact links (N, W)
   double normal_sum = 0;
@@ -149,67 +130,8 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   for (std::size_t i = 0; i < grasp.links.size(); ++i)
     force[i] = rig.squeeze_n / normal_sum * grasp.links[i].f_W;
 
-  // joints: a drive per DOF holding the grasped angle and pressing with the squeeze torque
-  std::vector<sim::JointParams> joint(n);
-  std::vector<double> max_gain(n, 0);
-  for (int l = 1; l < n; ++l) {
-    if (owner[l] != l) continue;
-    std::vector<int> dofs = chain[l];
-    std::stable_sort(dofs.begin(), dofs.end(), [&](int a, int b) {
-      return hand.dofs()[a].upper - hand.dofs()[a].lower >
-             hand.dofs()[b].upper - hand.dofs()[b].lower;
-    });
-    // joint frame J at the bone's origin: x the widest DOF's axis, then the others orthogonalised
-    Matrix3d R = Matrix3d::Identity();
-    int k = 0;
-    for (int d : dofs) {
-      if (k == 3) break;
-      Vector3d a = grasp.X_WL[hand.dofs()[d].child_link].linear() * hand.dofs()[d].axis_J;
-      for (int j = 0; j < k; ++j) a -= a.dot(R.col(j)) * R.col(j);
-      if (a.norm() < 0.2) continue;
-      R.col(k++) = a.normalized();
-    }
-    const int driven = k;
-    if (k == 1) {
-      Vector3d a = R.col(0).cross(Vector3d::UnitX());
-      if (a.norm() < 0.3) a = R.col(0).cross(Vector3d::UnitY());
-      R.col(1) = a.normalized();
-      k = 2;
-    }
-    if (k == 2) R.col(2) = R.col(0).cross(R.col(1));
-    if (R.determinant() < 0) R.col(2) = -R.col(2);  // a right-handed frame (servos use its axes)
-    sim::JointParams& j = joint[l];
-    j.X_WJ.linear() = R;
-    j.X_WJ.translation() = grasp.X_WL[l].translation();
-    const Vector3d o = j.X_WJ.translation();
-    const double cap = JointTorqueLimit(hand.links()[l].joint, p);
-    for (int axis = 0; axis < driven; ++axis) {
-      const Vector3d e = R.col(axis);
-      // squeeze torque about this axis: the forces of every contact link distal to it
-      double tau = 0;
-      for (std::size_t i = 0; i < grasp.links.size(); ++i) {
-        if (!IsAncestorOrSelf(hand, l, grasp.links[i].link)) continue;
-        const Vector3d r = grasp.links[i].p_W - o;
-        tau += r.cross(force[i]).dot(e);
-      }
-      sim::JointAxis& ax = j.axes[3 + axis];
-      ax.lower = -kAngleRange;
-      ax.upper = kAngleRange;
-      // at the grasped angle the drive presses with exactly tau (so the squeeze forces are the
-      // balanced ones); away from it, it pulls back with stiffness; never beyond the joint's cap
-      sim::JointAxis::Drive d;
-      d.target = 0;
-      d.feedforward = std::clamp(tau, -cap, cap);
-      d.stiffness = cap / kHoldSpan;
-      d.max_effort = cap;
-      d.time_constant_s = kDriveTime;
-      ax.drive = d;
-      max_gain[l] = std::max(max_gain[l], d.stiffness);
-    }
-  }
-
-  // bodies: the palm at the part's principal frame, then the bones in link frames
-  rig.link_body.assign(n, -1);
+  // shapes of every body in its frame: the part's principal frame for the palm, the link frame
+  // at the grasped pose for the others
   std::vector<std::vector<sim::BodyShape>> shapes(n);
   std::vector<Isometry3d> X_WBody(n);
   X_WBody[0] = part.X_WB;
@@ -220,37 +142,54 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
     for (const hand::LinkShape& s : hand.links()[l].shapes)
       shapes[owner[l]].push_back({s.shape, X_BL * s.X_LS});
   }
-  for (int l = 0; l < n; ++l) {
-    if (owner[l] != l || shapes[l].empty()) continue;
-    sim::BodyParams b;
-    b.shapes = shapes[l];
-    b.X_WB = X_WBody[l];
-    b.friction = 1;  // the contact's friction is the product: the part's mu
-    b.group = kHandGroup;
-    b.mask = kPartGroup;
-    if (l == 0) {
-      b.mass = palm_mass;
-      b.inertia_B = part.principal_inertia * (palm_mass / part.mass);
-    } else {
-      b.mass = bone_mass[l];
-      // a bone's inertia is at least stiffness x (2 dt)^2: its explicit drive then keeps
-      // omega dt <= 1/2 (and a light part's light bones do not let Bullet's iterative solver
-      // twist the palm-bone chain by degrees)
-      const double dt2 = 4 * p.timestep_s * p.timestep_s;
-      b.inertia_B = BoxInertia(b.shapes, b.mass).cwiseMax(max_gain[l] * dt2);
-    }
-    rig.link_body[l] = world.AddBody(b);
-    rig.hand_bodies.push_back(rig.link_body[l]);
-  }
-  for (int l = 1; l < n; ++l) rig.link_body[l] = rig.link_body[owner[l]];
-  rig.palm = rig.link_body[0];
-  for (int l = 1; l < n; ++l) {
-    if (owner[l] != l || rig.link_body[l] < 0) continue;
-    joint[l].parent = rig.link_body[chain_parent[l]];
-    joint[l].child = rig.link_body[l];
-    world.AddJoint(joint[l]);
-  }
 
+  sim::ArticulationParams a;
+  a.base.shapes = shapes[0];
+  a.base.X_WB = part.X_WB;
+  a.base.mass = palm_mass;
+  a.base.inertia_B = part.principal_inertia * (palm_mass / part.mass);
+  a.base.friction = 1;  // the contact's friction is the product: the part's mu
+  a.base.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
+  a.base.group = kHandGroup;
+  a.base.mask = kPartGroup;
+  std::vector<int> index(n, -1);  // articulation link of hand link l
+  for (int l = 1; l < n; ++l) {
+    if (owner[l] != l) continue;
+    const hand::Link& link = hand.links()[l];
+    const hand::Dof& dof = hand.dofs()[link.parent_dof];
+    sim::ArticulationLink al;
+    al.parent = index[owner[link.parent_link]];
+    al.X_WL = grasp.X_WL[l];
+    al.axis_L = dof.axis_J.normalized();
+    al.mass = mass[l];
+    al.shapes = shapes[l];
+    al.inertia_L = shapes[l].empty() ? Vector3d::Constant(mass[l] * 1e-6)
+                                     : BoxInertia(shapes[l], mass[l]);
+    // at the grasped angle the drive presses with the squeeze torque (so the fingers press the
+    // balanced forces); away from it, it pulls back with stiffness; never beyond the joint's cap
+    const Vector3d o = grasp.X_WL[l].translation();
+    const Vector3d e = grasp.X_WL[l].linear() * al.axis_L;
+    double tau = 0;
+    for (std::size_t i = 0; i < grasp.links.size(); ++i)
+      if (IsAncestorOrSelf(hand, l, grasp.links[i].link))
+        tau += (grasp.links[i].p_W - o).cross(force[i]).dot(e);
+    const double cap = JointTorqueLimit(dof.joint, p);
+    sim::JointAxis::Drive d;
+    d.target = 0;
+    d.feedforward = std::clamp(tau, -cap, cap);
+    d.stiffness = cap / kHoldSpan;
+    d.max_effort = cap;
+    d.time_constant_s = kDriveTime;
+    if (cap > 0) al.drive = d;
+    index[l] = static_cast<int>(a.links.size());
+    a.links.push_back(std::move(al));
+  }
+  const int base = world.AddArticulation(a);
+  rig.palm = base;
+  rig.link_body.assign(n, -1);
+  for (int l = 0; l < n; ++l)
+    rig.link_body[l] = owner[l] == 0 ? base : base + 1 + index[owner[l]];
+  for (int b = 0; b <= static_cast<int>(a.links.size()); ++b) rig.hand_bodies.push_back(base + b);
   return rig;
 }
 

@@ -53,9 +53,11 @@ struct Rig {
   double squeeze_n = 0;          ///< total squeeze the hand aims for
 };
 
-/// Exact mode: the part as a static exact mesh, the palm as a body with the part's mass and
-/// inertia about its centre of mass, the bones of every finger with a contact as bodies joined
-/// by torque-limited servos at their joints, the other links fixed to the palm.
+/// Exact mode: the part as a static exact mesh; the hand as one articulation: its base the palm
+/// (with the links of fingers without contact and of joints with less than 0.15 rad of range)
+/// carrying the part's mass and inertia about its centre of mass, and one revolute link per DOF
+/// of every finger with a contact, each driven by a torque-limited servo that presses with the
+/// balanced squeeze at the grasped pose.
 Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
                   const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& params);
 

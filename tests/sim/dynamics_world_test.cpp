@@ -120,6 +120,36 @@ TEST(DynamicsWorld, ArticulationDriveTurnsTheLinkToWhereItsTorqueVanishes) {
   EXPECT_NEAR(turn.axis().x(), 1.0, 1e-6);
 }
 
+TEST(DynamicsWorld, ArticulationDrivesEachJointOfAThreeAxisChainAtOnePivot) {
+  // an MCP-like joint: two massless links without shapes, then the bone; each joint driven in
+  // turn must reach where its drive's torque vanishes (q = 0.066 / 2 = 0.033) while the others
+  // stay (Bullet drops a motor whose links have no collider in any island: they get one)
+  const Vector3d axes[3] = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY()};
+  for (int driven = 0; driven < 3; ++driven) {
+    DynamicsWorld w({1.0 / 480, 40});
+    ArticulationParams a;
+    a.base = Capsule(0);
+    a.base.mass = 1e4;
+    a.base.inertia_B = Vector3d::Constant(1e2);
+    for (int i = 0; i < 3; ++i) {
+      ArticulationLink l;
+      l.parent = i - 1;
+      l.X_WL = At(Vector3d(0, 0.03, 0));
+      l.axis_L = axes[i];
+      l.mass = i == 2 ? 0.01 : 1e-5;
+      l.inertia_L = Vector3d::Constant(l.mass * 1e-3);
+      if (i == 2) l.shapes.push_back({sim::Capsule(0.008, 0.02), At(Vector3d(0, 0.02, 0))});
+      if (i == driven) l.drive = JointAxis::Drive{0, 0.066, 2.0, 1.0, 0.02};
+      a.links.push_back(l);
+    }
+    const int base = w.AddArticulation(a);
+    for (int s = 0; s < 48; ++s) w.Step();
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(w.LinkJointAngle(base + 1 + i), i == driven ? 0.033 : 0.0, 1e-3)
+          << "driven " << driven << ", joint " << i;
+  }
+}
+
 TEST(DynamicsWorld, ArticulationLinkRestsOnAStaticMesh) {
   DynamicsWorld w({1.0 / 240, 20});
   w.AddStaticMesh(CollisionMesh::Build(Box(0.1, 0.05)), Isometry3d::Identity(), 0.5);
