@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "hand/hand_model.h"
+#include "planner/app/app.h"
 #include "planner/plan.h"
 #include "planner/shake/shake.h"
 #include "tests/planner/shake/concave_parts.h"
@@ -45,7 +47,7 @@ const Setup& Get() {
     graspsim::planner::PlanRequest r;
     r.part_mesh_P = graspsim::planner::testing::Sphere(0.04, 141, 72);
     r.grip = "Spherical Grip";
-    r.approach.point_W = Eigen::Vector3d(0.004, 0.003, 0.2);
+    r.approach.point_W = Eigen::Vector3d(0.004, 0.003, 0.0397);
     r.settings.grasps = 40;
     r.mass = 0.2;
     r.quality.torque_origin = Eigen::Vector3d::Zero();
@@ -79,7 +81,7 @@ void BM_Shake(benchmark::State& state) {
   }
   ShakeParams p;
   p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
-  if (hull) p.timestep_s = 1.0 / 480;  // the hull mode's own step (its springs need it)
+  if (hull) p.timestep_s = graspsim::planner::kHullTimestep;
   int i = 0, passed = 0;
   for (auto _ : state) {
     const auto outcome =
@@ -110,30 +112,92 @@ class TableReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+// ---- agreement study (--agreement) ------------------------------------------------------------
+
+// One row of the study: a plan request (the hand's) and the part as the shake test sees it.
 struct StudyCase {
-  const char* name;
-  graspsim::sim::TriangleMesh mesh;
-  const char* grip;
-  Eigen::Vector3d point_W;
-  std::optional<Eigen::Vector3d> direction_W;
-  double mass;
+  std::string name;
+  graspsim::hand::HandModel hand;
+  graspsim::planner::PlanRequest request;
+  ShakePart part;
+  ShakeParams params;
 };
 
-int Agreement(int top, int rejected) {
+std::vector<StudyCase> StudyCases(const std::string& only) {
   namespace t = graspsim::planner::testing;
-  const std::vector<StudyCase> cases = {
-      {"ball r 40 mm", t::Sphere(0.04, 48, 24), "Spherical Grip", {0.004, 0.003, 0.2}, {}, 0.2},
+  namespace app = graspsim::app;
+  std::vector<StudyCase> cases;
+  const auto want = [&](const std::string& name) {
+    return only.empty() || name.find(only) != std::string::npos;
+  };
+  // the shipped scenes, through the same calls as `graspsim plan --shake`
+  for (const char* scene_name : {"cylinder", "cem_box", "tunnel_console"}) {
+    if (!want(scene_name)) continue;
+    graspsim::planner::SceneSpec scene = graspsim::planner::LoadScene(
+        std::string(GRASPSIM_SOURCE_DIR) + "/scenes/" + scene_name + ".yaml");
+    const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
+    StudyCase c{std::string(scene_name) + " (" + scene.grip + ")", app::SceneHand(scene)};
+    c.request = app::ScenePlanRequest(scene, meshes, c.hand);
+    c.part = app::SceneShakePart(scene, meshes, c.request.X_WP);
+    c.params = scene.shake.params;
+    cases.push_back(std::move(c));
+  }
+  struct Generated {
+    const char* name;
+    graspsim::sim::TriangleMesh mesh;
+    const char* grip;
+    Eigen::Vector3d point_W;
+    std::optional<Eigen::Vector3d> direction_W;
+    double mass;
+  };
+  const std::vector<Generated> generated = {
+      {"ball r 40 mm", t::Sphere(0.04, 48, 24), "Spherical Grip", {0.004, 0.003, 0.0397}, {}, 0.2},
       {"mug handle", t::Mug(), "Cylindrical Power Grip", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
-      {"mug handle (fist)", t::Mug(), "Closed Hand", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
+      {"mug, fist round the handle", t::Mug(), "Closed Hand", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
       {"L-bracket corner", t::LBracket(), "Spherical Grip", {0, 0.03, 0.03}, Eigen::Vector3d(0, -1, -1), 0.2},
       {"T handle", t::THandle(), "Cylindrical Power Grip", {0.02, 0, 0.13}, {}, 0.2},
   };
-  std::printf("%-20s %-6s %5s %5s %6s %6s %9s %9s\n", "part", "mode", "FC", "nonFC", "FC+p",
-              "nFC+p", "agree", "max off");
-  for (const StudyCase& c : cases) {
-    const graspsim::planner::PlanRequest r =
-        t::ConcaveRequest(c.mesh, c.grip, c.point_W, c.direction_W, c.mass, 200);
-    const graspsim::planner::PlanResult plan = graspsim::planner::Plan(r, Hand());
+  for (const Generated& g : generated) {
+    if (!want(g.name)) continue;
+    StudyCase c{std::string(g.name) + " (" + g.grip + ")", Hand()};
+    c.request = t::ConcaveRequest(g.mesh, g.grip, g.point_W, g.direction_W, g.mass, 200);
+    c.part = graspsim::planner::ShakePartFromMesh(c.request.part_mesh_P, c.request.X_WP,
+                                                  c.request.mass, c.request.p_PCm, 1000);
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+// The flag's value: --name=value, or `fallback`.
+std::string Flag(int argc, char** argv, const std::string& name, const std::string& fallback) {
+  const std::string prefix = "--" + name + "=";
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]).rfind(prefix, 0) == 0) return std::string(argv[i]).substr(prefix.size());
+  return fallback;
+}
+
+// For each case: plan 200 samples, shake the best `top` usable grasps and `rejected` samples
+// rejected as not force closure with >= 3 contacts, and count how often "epsilon > 0" and
+// "passes" agree. One table row per case and mode; with --csv=FILE one line per grasp.
+int Agreement(int argc, char** argv) {
+  const int top = std::stoi(Flag(argc, argv, "top", "50"));
+  const int rejected = std::stoi(Flag(argc, argv, "rejected", "20"));
+  const int threads = std::stoi(Flag(argc, argv, "threads", "1"));
+  const std::string modes = Flag(argc, argv, "modes", "exact");
+  const std::string csv_path = Flag(argc, argv, "csv", "");
+  std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
+  if (csv) std::fprintf(csv, "case,mode,id,epsilon,force_closure,contacts,passed,offset_mm,verdict\n");
+  std::printf("| part (grip) | mode | FC | non-FC | FC+p | nFC+p | agree | max off | CPU s/grasp |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (StudyCase& c : StudyCases(Flag(argc, argv, "case", ""))) {
+    c.request.settings.grasps = 200;
+    c.request.settings.time_s.reset();
+    c.request.settings.threads = threads;
+    c.request.settings.rejected_examples = -1;
+    const graspsim::planner::PlanResult plan = graspsim::planner::Plan(c.request, c.hand);
+    std::fprintf(stderr, "%s: %d samples, %d force closure, %d usable%s%s\n", c.name.c_str(),
+                 plan.summary.samples, plan.summary.force_closure, plan.summary.usable,
+                 plan.summary.diagnosis.empty() ? "" : ": ", plan.summary.diagnosis.c_str());
     std::vector<GraspResult> chosen;
     int fc = 0, non = 0;
     for (const GraspResult& g : plan.grasps) {
@@ -145,32 +209,46 @@ int Agreement(int top, int rejected) {
         ++non;
       }
     }
-    const ShakePart part = graspsim::planner::ShakePartFromMesh(r.part_mesh_P, r.X_WP, r.mass, r.p_PCm, 1000);
-    for (int hull : {0, 1}) {
-      ShakeParams p;
-      p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
-      if (hull) p.timestep_s = 1.0 / 480;
-      const auto reports = graspsim::planner::ShakeGrasps(Hand(), chosen, part, p, 2);
+    for (const std::string mode : {"exact", "hull"}) {
+      if (modes.find(mode) == std::string::npos) continue;
+      ShakeParams p = c.params;
+      p.mode = mode == "hull" ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
+      if (mode == "hull") p.timestep_s = graspsim::planner::kHullTimestep;
+      p.mu = c.request.quality.mu;
+      const std::string dt = Flag(argc, argv, "dt", ""), iters = Flag(argc, argv, "iters", "");
+      if (!dt.empty()) p.timestep_s = 1.0 / std::stod(dt);
+      if (!iters.empty()) p.solver_iterations = std::stoi(iters);
+      const std::clock_t t0 = std::clock();
+      const auto reports = graspsim::planner::ShakeGrasps(c.hand, chosen, c.part, p, threads);
+      const double cpu = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
       int fc_pass = 0, non_pass = 0;
       double offset = 0;
       for (std::size_t i = 0; i < chosen.size(); ++i) {
-        const bool pass = reports[i].outcome.passed;
-        (chosen[i].force_closure ? fc_pass : non_pass) += pass;
-        offset = std::max(offset, reports[i].outcome.max_contact_offset_m);
+        const graspsim::planner::ShakeOutcome& o = reports[i].outcome;
+        (chosen[i].force_closure ? fc_pass : non_pass) += o.passed;
+        offset = std::max(offset, o.max_contact_offset_m);
+        if (csv)
+          std::fprintf(csv, "%s,%s,%d,%.6g,%d,%zu,%d,%.3f,\"%s\"\n", c.name.c_str(), mode.c_str(),
+                       chosen[i].id, chosen[i].epsilon, chosen[i].force_closure ? 1 : 0,
+                       chosen[i].contacts.size(), o.passed ? 1 : 0, 1e3 * o.max_contact_offset_m,
+                       o.verdict.c_str());
       }
       const int agree = fc_pass + (non - non_pass);
-      std::printf("%-20s %-6s %5d %5d %6d %6d %8.0f%% %7.2fmm\n", c.name, hull ? "hull" : "exact",
-                  fc, non, fc_pass, non_pass,
-                  chosen.empty() ? 0.0 : 100.0 * agree / chosen.size(), 1e3 * offset);
+      std::printf("| %s | %s | %d | %d | %d | %d | %.0f%% | %.2f mm | %.2f |\n", c.name.c_str(),
+                  mode.c_str(), fc, non, fc_pass, non_pass,
+                  chosen.empty() ? 0.0 : 100.0 * agree / chosen.size(), 1e3 * offset,
+                  chosen.empty() ? 0.0 : cpu / chosen.size());
       std::fflush(stdout);
+      if (csv) std::fflush(csv);
     }
   }
+  if (csv) std::fclose(csv);
   return 0;
 }
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--agreement") return Agreement(50, 20);
+    if (std::string(argv[i]) == "--agreement") return Agreement(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   TableReporter reporter;

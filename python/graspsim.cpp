@@ -322,7 +322,8 @@ std::vector<planner::GraspResult> Shake(const ScenePtr& scene, const py::object&
     app::WithThreads(threads ? *threads : spec.planner.threads, [&] {
       const std::shared_ptr<const app::SceneMeshes> meshes = scene->Meshes();
       const hand::HandModel hand = app::SceneHand(spec);
-      for (int i : app::ShakeGrasps(spec, *meshes, hand, X_WP ? *X_WP : PlanPartPose(spec), list, n))
+      const int t = threads ? *threads : spec.planner.threads;
+      for (int i : app::ShakeGrasps(spec, *meshes, hand, X_WP ? *X_WP : PlanPartPose(spec), list, n, t))
         shaken.push_back(list[i]);
     });
   }

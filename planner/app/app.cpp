@@ -223,7 +223,8 @@ PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
   plan.request = ScenePlanRequest(scene, meshes, plan.hand);
   plan.result = planner::Plan(plan.request, plan.hand, progress, control);
   if (scene.shake.enabled && !plan.result.summary.interrupted) {
-    ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, scene.shake.top);
+    ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, scene.shake.top,
+                scene.planner.threads);
   }
   return plan;
 }

@@ -209,11 +209,17 @@ struct PlanFile {
 /// as given or beside the file). Throws InputError naming the file and element.
 PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path = "");
 
-/// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake. Returns
-/// the indices (into grasps) of the grasps shaken.
+/// The scene's part for the shake test at pose X_WP: its mass (1 kg when the scene gives none)
+/// and centre of mass.
+planner::ShakePart SceneShakePart(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                  const Eigen::Isometry3d& X_WP);
+
+/// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake, over
+/// `threads` worker threads (0 = all cores; the outcomes do not depend on it, bit for bit).
+/// Returns the indices (into grasps) of the grasps shaken.
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
-                             std::vector<planner::GraspResult>& grasps, int top);
+                             std::vector<planner::GraspResult>& grasps, int top, int threads);
 
 /// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,
 /// everything else in the file unchanged).

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 
 #include "planner/app/app.h"
 #include "sim/atomic_file.h"
@@ -39,21 +40,30 @@ PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
   return plan;
 }
 
+planner::ShakePart SceneShakePart(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                  const Eigen::Isometry3d& X_WP) {
+  return planner::ShakePartFromMesh(meshes.part_P, X_WP, scene.part.mass.value_or(1.0),
+                                    scene.part.p_PCm, scene.shake.params.part_density);
+}
+
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
-                             std::vector<planner::GraspResult>& grasps, int top) {
-  // the planner's part: its mass (1 kg when the scene gives none) and centre of mass
-  const planner::ShakePart part = planner::ShakePartFromMesh(
-      meshes.part_P, X_WP, scene.part.mass.value_or(1.0), scene.part.p_PCm,
-      scene.shake.params.part_density);
+                             std::vector<planner::GraspResult>& grasps, int top, int threads) {
+  const planner::ShakePart part = SceneShakePart(scene, meshes, X_WP);
   std::vector<int> shaken;
-  for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
-    planner::GraspResult& g = grasps[i];
-    if (!g.usable()) continue;
+  for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i)
+    if (grasps[i].usable()) shaken.push_back(static_cast<int>(i));
+  // the test's mu is each grasp's own: one parallel batch per distinct mu
+  std::map<double, std::vector<int>> by_mu;
+  for (int i : shaken) by_mu[grasps[i].quality.mu].push_back(i);
+  for (const auto& [mu, indices] : by_mu) {
     planner::ShakeParams params = scene.shake.params;
-    params.mu = g.quality.mu;
-    g.shake = planner::ShakeTest(hand, g, part, params);
-    shaken.push_back(static_cast<int>(i));
+    params.mu = mu;
+    std::vector<planner::GraspResult> batch;
+    for (int i : indices) batch.push_back(grasps[i]);
+    const std::vector<planner::ShakeReport> reports =
+        planner::ShakeGrasps(hand, batch, part, params, ThreadCount(threads));
+    for (std::size_t k = 0; k < indices.size(); ++k) grasps[indices[k]].shake = reports[k].outcome;
   }
   return shaken;
 }

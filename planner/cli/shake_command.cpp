@@ -31,7 +31,8 @@ void Run(const ShakeOptions& o) {
   hand::HandModel hand = app::SceneHand(scene);
   app::WithThreads(scene.planner.threads, [&] {
     const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
-    shaken = app::ShakeGrasps(scene, meshes, hand, plan.X_WP, plan.grasps, top);
+    shaken = app::ShakeGrasps(scene, meshes, hand, plan.X_WP, plan.grasps, top,
+                              scene.planner.threads);
   });
   std::printf("scene:   %s (part %.3f kg, hand %s)\n", plan.scene_path.c_str(),
               scene.part.mass.value_or(1.0), hand.name().c_str());
