@@ -81,7 +81,7 @@ void BM_Shake(benchmark::State& state) {
   }
   ShakeParams p;
   p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
-  if (hull) p.timestep_s = graspsim::planner::kHullTimestep;
+  p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
   int i = 0, passed = 0;
   for (auto _ : state) {
     const auto outcome =
@@ -213,7 +213,8 @@ int Agreement(int argc, char** argv) {
       if (modes.find(mode) == std::string::npos) continue;
       ShakeParams p = c.params;
       p.mode = mode == "hull" ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
-      if (mode == "hull") p.timestep_s = graspsim::planner::kHullTimestep;
+      p.timestep_s = mode == "hull" ? graspsim::planner::kHullTimestep
+                                    : graspsim::planner::kExactTimestep;
       p.mu = c.request.quality.mu;
       const std::string dt = Flag(argc, argv, "dt", ""), iters = Flag(argc, argv, "iters", "");
       if (!dt.empty()) p.timestep_s = 1.0 / std::stod(dt);

@@ -384,8 +384,9 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   if (auto x = s.Get("collision")) {
     k.params.mode = Choice<ShakeMode>(
         ctx, *x, {{"exact", ShakeMode::kExactMesh}, {"hull", ShakeMode::kConvexHull}});
-    if (k.params.mode == ShakeMode::kConvexHull && !s.Get("timestep_s"))
-      k.params.timestep_s = kHullTimestep;
+    if (!s.Get("timestep_s"))
+      k.params.timestep_s =
+          k.params.mode == ShakeMode::kConvexHull ? kHullTimestep : kExactTimestep;
   }
   if (auto x = s.Get("solver_iterations")) k.params.solver_iterations = PositiveInt(ctx, *x, 1000);
   if (auto x = s.Get("grip_safety")) {

@@ -4,7 +4,7 @@
 // directions of the palm frame and then oscillates. Shaking the hand with acceleration a(t) is,
 // in the hand's frame, the same as adding -a(t) to gravity.
 //
-// Exact mode (the default): the part is its exact triangle mesh, static (Bullet's BVH mesh, so
+// Exact mode (opt-in, see ShakeMode): the part is its exact triangle mesh, static (Bullet's BVH mesh, so
 // every planned contact lies on the surface the fingers touch, concave parts included), and the
 // hand is the body that moves: an articulation (Featherstone, reduced coordinates) whose palm
 // carries the part's mass and inertia about the part's centre of mass and feels the reversed
@@ -12,7 +12,7 @@
 // torque-limited position servo (the joint's strength, from published human data), squeezing
 // with the force a person would use for the part's weight; the skin's contacts are soft (they
 // resist turning about their normal).
-// Hull mode (the reference, the implementation before issue 11): the part is a dynamic convex
+// Hull mode (the default and reference, the implementation before issue 11): the part is a dynamic convex
 // hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
 //   planner::ShakePart part = planner::ShakePartFromMesh(mesh_P, X_WP, 0.2, {}, 1000);
@@ -41,15 +41,19 @@ struct ShakePart {
 };
 
 /// Which collision shape and hand model the test uses (see the top of this file). The default is
-/// the exact mesh with the articulated hand; the hull is the reference it replaced.
+/// still the convex hull: the exact mode with the articulated hand holds the ball's fingertip
+/// grasps but fails the shipped cylinder's and the mug's force-closure grasps (README "Shake
+/// test"), so it is opt-in.
 enum class ShakeMode { kExactMesh, kConvexHull };
 
 /// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.
 /// The hull mode's time step (s): its contact springs are explicit in Bullet.
 inline constexpr double kHullTimestep = 1.0 / 480;
+/// The exact mode's time step (s): its drives are implicit joint motors.
+inline constexpr double kExactTimestep = 1.0 / 240;
 
 struct ShakeParams {
-  ShakeMode mode = ShakeMode::kExactMesh;
+  ShakeMode mode = ShakeMode::kConvexHull;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
   double oscillation_s = 2.0;     ///< duration of the oscillation phase (0: none)
   double gravity = 9.81;          ///< magnitude (m/s^2)
@@ -59,9 +63,9 @@ struct ShakeParams {
   double slip_angle_rad = 0.17453292519943295;  ///< ... or it turns more than this
   double max_finger_force_n = 30; ///< hull mode: squeeze of each contact link's spring
   double mu = 0.5;                ///< Coulomb friction between hand and part
-  /// Fixed step (s). The hull mode's springs need 1/480 s (kHullTimestep; a scene that picks the
-  /// hull without a time step gets it).
-  double timestep_s = 1.0 / 240;
+  /// Fixed step (s): the hull mode's springs need kHullTimestep (a scene that picks the hull
+  /// without a time step gets it); the exact mode holds at 1/240 s (kExactTimestep, likewise).
+  double timestep_s = kHullTimestep;
   /// Constraint solver iterations per step (the contacts of a many-fingered grasp on the
   /// articulated hand need ~40: at 20 a ball held by the human hand's Spherical Grip turns
   /// 10 deg within 2 s of gravity, measured).

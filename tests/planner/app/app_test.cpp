@@ -150,6 +150,8 @@ TEST(ShakeGrasps, GivesBitwiseTheSameOutcomesOnOneThreadAsOnThree) {
   planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
   scene.planner.grasps = 40;
   scene.planner.threads = 2;
+  scene.shake.params.mode = planner::ShakeMode::kExactMesh;  // many bodies, several threads
+  scene.shake.params.timestep_s = planner::kExactTimestep;
   scene.shake.params.duration_s = 0.05;
   scene.shake.params.oscillation_s = 0.05;
   const SceneMeshes meshes = PrepareSceneMeshes(scene);

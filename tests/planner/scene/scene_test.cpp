@@ -229,6 +229,17 @@ TEST(SceneUnits, UnsuffixedLengthsAreScaledToMetres) {
   }
 }
 
+TEST(SceneShake, EachCollisionModeGetsItsOwnTimeStepUnlessTheSceneGivesOne) {
+  EXPECT_DOUBLE_EQ(Parse(Lines({kPart, "shake: {collision: exact}"})).shake.params.timestep_s,
+                   kExactTimestep);
+  EXPECT_DOUBLE_EQ(Parse(Lines({kPart, "shake: {collision: hull}"})).shake.params.timestep_s,
+                   kHullTimestep);
+  EXPECT_DOUBLE_EQ(
+      Parse(Lines({kPart, "shake: {collision: exact, timestep_s: 0.001}"})).shake.params.timestep_s,
+      0.001);
+  EXPECT_EQ(Parse(Lines({kPart})).shake.params.mode, ShakeMode::kConvexHull);  // the default
+}
+
 TEST(SceneUnits, SuffixedKeysKeepTheirOwnUnitWhateverTheSceneUnits) {
   const std::string rest = Lines({
       kPart,
