@@ -33,7 +33,9 @@ if(GRASPSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASPSIM_CCACHE})
 endif()
 if(GRASPSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: ASan's recommended level (at -O0 the Eigen-heavy tests run several times slower, for no
+  # extra findings); assertions stay on (a Debug build, NDEBUG unset)
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -266,6 +266,9 @@ Sampled SampleInRounds(const Planner& planner, const PlanRequest& request,
     for (const GraspResult& g : resume->grasps) {
       if (g.usable()) {
         out.usable.push_back(g);
+        // the task quality of the earlier run's group leaders: recomputed for the new leaders
+        // (with rank_by task every grasp keeps its own, computed when it was sampled)
+        if (request.settings.rank_by != RankBy::kTask) out.usable.back().task.reset();
         if (g.id < round) round0_usable = true;
       } else if (g.id < round) {
         round0_kinds.insert(RejectionKind(g.rejection));

@@ -47,7 +47,13 @@ class OneNodeSlurm : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("graspsim_slurm_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     const auto [rc, out] = Shell(kSource + "/tests/cli/one_node_slurm.sh start " + (dir_ / "cluster").string());
-    if (rc != 0) GTEST_SKIP() << "the Slurm daemons cannot start here: " << out;
+    if (rc != 0) {
+      // in CI (scripts/setup installed Slurm, the run is root) the cluster must start: a skip
+      // there would pass without testing anything
+      const char* ci = std::getenv("CI");
+      if (ci && std::string(ci) == "true") FAIL() << "the Slurm daemons did not start: " << out;
+      GTEST_SKIP() << "the Slurm daemons cannot start here: " << out;
+    }
     started_ = true;
     env_ = "SLURM_CONF=" + (dir_ / "cluster" / "slurm.conf").string() + " ";
   }

@@ -1,0 +1,3 @@
+template: cem_box.yaml
+parts: [meshes/cylinder.stl]
+approaches: {suggested: 3}
