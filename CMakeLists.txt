@@ -8,8 +8,9 @@ endif()
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
-# GRASPSIM_FUZZ=ON (clang only, its own build tree: scripts/fuzz) builds tests/fuzz's libFuzzer
-# targets, with every library instrumented for libFuzzer, ASan and UBSan.
+# GRASPSIM_FUZZ=ON (clang only) builds tests/fuzz's libFuzzer targets, with every library
+# instrumented for libFuzzer, ASan and UBSan. scripts/build asan turns it on with clang, so one
+# sanitizer tree (build-asan/) builds both the sanitized tests and the fuzzers (scripts/fuzz).
 option(GRASPSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 # GRASPSIM_TSAN=ON (build-tsan/, scripts/build tsan) builds everything with ThreadSanitizer;
 # scripts/test runs the threaded tests there (planner, feasibility, shake).
@@ -50,9 +51,13 @@ if(GRASPSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "GRASPSIM_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), was ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
-  add_link_options(-fsanitize=address,undefined)
+  # coverage instrumentation for libFuzzer; a plain main (the GoogleTest executables) links too
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT GRASPSIM_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined -g)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)

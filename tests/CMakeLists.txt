@@ -9,6 +9,10 @@ add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
 target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # a precompiled header without its build time in it, so ccache can serve it (ccache manual)
+  target_compile_options(graspsim_test_pch PUBLIC -Xclang -fno-pch-timestamp)
+endif()
 
 # graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
 function(graspsim_tests folder name)
