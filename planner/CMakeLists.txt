@@ -15,7 +15,7 @@ add_library(graspsim_planner STATIC ${GRASPSIM_PLANNER_SOURCES})
 add_library(graspsim::planner ALIAS graspsim_planner)
 target_include_directories(graspsim_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(graspsim_planner
-  PUBLIC graspsim::hand graspsim::sim graspsim::quality TBB::tbb
+  PUBLIC graspsim::hand graspsim::sim graspsim::quality
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_subdirectory(shake)

@@ -1,6 +1,6 @@
 #pragma once
 // A deterministic parallel map over sample indices first, first+1, ...: indices are handed out in
-// order from one counter, each worker (a oneTBB task) owns its state (e.g. its own collision
+// order from one counter, each worker (sim::RunWorkers: a oneTBB task) owns its state (e.g. its own collision
 // world), and the results come back ordered by index. A time budget or a cancel flag only stops
 // handing out new indices (an index handed out is always finished), so the results are always
 // those of a range first..k-1: with a fixed count they are fully deterministic, with a time budget
@@ -16,10 +16,10 @@
 #include <optional>
 #include <thread>
 
-#include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 #include <utility>
 #include <vector>
+
+#include "sim/parallel.h"
 
 namespace graspsim::planner {
 
@@ -59,14 +59,17 @@ FilteredMap<Result> DeterministicFilterMap(
   std::atomic<bool> stop{false};
   std::atomic<bool> cancelled{false};
   std::atomic<int> running{threads};
-  std::mutex error_mutex;
-  std::exception_ptr error;
   std::vector<std::vector<std::pair<int, Result>>> per_thread(threads);
 
   const auto elapsed = [&] {
     return std::chrono::duration<double>(Clock::now() - start).count();
   };
   const auto work = [&](int t) {
+    // running counts down however the worker ends (an exception included)
+    struct Finished {
+      std::atomic<int>& running;
+      ~Finished() { running.fetch_sub(1); }
+    } finished{running};
     try {
       State state = make_state();
       while (!stop.load()) {
@@ -81,31 +84,24 @@ FilteredMap<Result> DeterministicFilterMap(
         done.fetch_add(1);
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      stop.store(true);
+      stop.store(true);  // the other workers stop too; sim::RunWorkers rethrows the first
+      throw;
     }
-    running.fetch_sub(1);
   };
 
-  // oneTBB runs the workers: an arena of `threads` slots, none reserved for the caller, so the
-  // caller is free to report progress while `threads` workers sample (the same throughput as a
-  // std::thread pool of that size, measured on the cylinder scene, and it shares TBB's threads
-  // with mesh preparation instead of oversubscribing the cores)
-  tbb::task_arena arena(threads, 0);
-  tbb::task_group group;
-  arena.execute([&] {
-    for (int t = 0; t < threads; ++t) group.run([&work, t] { work(t); });
-  });
+  // the workers on sim::RunWorkers (oneTBB; std::threads in the TSan build), the calling thread
+  // reporting progress meanwhile
+  std::function<void()> report;
   if (settings.progress) {
-    while (running.load() > 0) {
+    report = [&] {
+      while (running.load() > 0) {
+        settings.progress(settings.first + done.load(), elapsed());
+        std::this_thread::sleep_for(std::chrono::duration<double>(settings.progress_period_s));
+      }
       settings.progress(settings.first + done.load(), elapsed());
-      std::this_thread::sleep_for(std::chrono::duration<double>(settings.progress_period_s));
-    }
-    settings.progress(settings.first + done.load(), elapsed());
+    };
   }
-  arena.execute([&] { group.wait(); });
-  if (error) std::rethrow_exception(error);
+  sim::RunWorkers(threads, work, report);
 
   std::vector<std::pair<int, Result>> all;
   for (auto& v : per_thread)

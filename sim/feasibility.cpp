@@ -2,8 +2,6 @@
 #include "sim/primitive_distance.h"
 
 #include <embree3/rtcore.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
@@ -11,6 +9,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -20,6 +19,7 @@
 
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
+#include "sim/parallel.h"
 
 namespace graspsim::sim {
 namespace {
@@ -341,17 +341,11 @@ class BulletScene {
 };
 
 // Runs body(begin, end) over [0, n) in fixed blocks of kBlock indices on `threads` workers
-// (0 = all). The blocks do not depend on the schedule, so neither does the result.
+// (0 = all; sim::ParallelBlocks). The blocks do not depend on the schedule, so neither does the
+// result.
 constexpr int kBlock = 64;
-template <typename Body>
-void ParallelFor(int n, int threads, const Body& body) {
-  const int blocks = (n + kBlock - 1) / kBlock;
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, blocks), [&](const tbb::blocked_range<int>& r) {
-      for (int b = r.begin(); b < r.end(); ++b) body(b * kBlock, std::min(n, (b + 1) * kBlock));
-    });
-  });
+void ParallelFor(int n, int threads, const std::function<void(int, int)>& body) {
+  ParallelBlocks(n, kBlock, threads, body);
 }
 
 // Unit directions of the EC rays about unit n: n itself, then `rays` on the cone's rim.

@@ -1,7 +1,6 @@
 #include "sim/mesh_orientation.h"
 
 #include <embree3/rtcore.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -15,6 +14,7 @@
 
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
+#include "sim/parallel.h"
 #include "sim/mesh_topology.h"
 
 namespace graspsim::sim {
@@ -95,7 +95,8 @@ long long CastVotes(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>
     b[t].store(0, std::memory_order_relaxed);
   }
   std::atomic<long long> rays{0};
-  tbb::parallel_for(0, num_directions, [&](int k) {
+  // one block per direction on every worker the program allows (sim::ParallelBlocks)
+  ParallelBlocks(num_directions, 1, 0, [&](int k, int) {
     long long cast = 0;
     const Eigen::Vector3d d = FibonacciDirection(k, num_directions);
     // orthonormal frame (u, w) across the direction

@@ -1,8 +1,5 @@
 #include "planner/shake/shake.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +16,7 @@
 #include "sim/dynamics_world.h"
 #include "sim/error.h"
 #include "sim/mass_properties.h"
+#include "sim/parallel.h"
 
 namespace graspsim::planner {
 namespace {
@@ -509,11 +507,9 @@ std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
   if (grasps.empty()) return reports;
   const PreparedPart p = PreparePart(part, params.mode);  // one collision mesh for all
   // each grasp runs in its own worlds: the result does not depend on which thread ran it
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, grasps.size(), [&](std::size_t i) {
-      reports[i] = ShakePrepared(hand, prepared[i], p, params);
-    });
+  // one grasp per block, each written to its own slot: the result does not depend on the schedule
+  sim::ParallelBlocks(static_cast<int>(grasps.size()), 1, threads, [&](int i, int) {
+    reports[i] = ShakePrepared(hand, prepared[i], p, params);
   });
   return reports;
 }
