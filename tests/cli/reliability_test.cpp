@@ -84,8 +84,10 @@ TEST(PlanCommand, IntoAReadOnlyFolderExitsTwoKeepsThePreviousFilesAndLeavesNoTem
   EXPECT_EQ(Names(out), (std::vector<std::string>{"grasps.csv", "grasps.json"}));
 }
 
-// Ctrl-C is SIGINT from the terminal; here the test sends it, a second into a 60-second plan.
-TEST(PlanCommand, InterruptedByCtrlCEndsByTheSignalKeepsThePreviousFilesAndLeavesNoTemporary) {
+// Ctrl-C is SIGINT from the terminal; here the test sends it, a second into a 60-second plan. The
+// plan stops sampling, writes what is done marked as interrupted (plan --resume continues it:
+// tests/cli/plan_interrupt_slow_test.cpp) and exits with 130, leaving no temporary file.
+TEST(PlanCommand, InterruptedByCtrlCWritesWhatIsDoneMarkedInterruptedExits130AndLeavesNoTemporary) {
   TempDir dir;
   const std::string out = dir.File("out");
   fs::create_directory(out);
@@ -106,9 +108,12 @@ TEST(PlanCommand, InterruptedByCtrlCEndsByTheSignalKeepsThePreviousFilesAndLeave
   ::waitpid(pid, &status, 0);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT)
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130)
       << "status " << status << " after " << seconds << " s";
-  EXPECT_EQ(Slurp(out + "/grasps.json"), kPrevious);
+  EXPECT_LT(seconds, 10.0) << "the plan went on sampling after the interrupt";
+  const std::string written = Slurp(out + "/grasps.json");
+  EXPECT_NE(written, kPrevious);
+  EXPECT_THAT(written, HasSubstr("\"interrupted\": true"));
   EXPECT_EQ(Names(out), (std::vector<std::string>{"grasps.csv", "grasps.json"}));
 }
 

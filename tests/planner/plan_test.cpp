@@ -295,6 +295,7 @@ TEST(Plan, KeepsOnlyThreeExamplesOf100000RejectedSamplesAndCountsThemAll) {
   const hand::HandModel hand = Gripper();
   PlanRequest r = AllRejectedRequest(100000);
   r.settings.threads = 2;
+  r.settings.diagnose_after = 0;  // all 100,000 samples, not the early diagnosis after 500
   const PlanResult result = Plan(r, hand);
   EXPECT_EQ(result.summary.samples, 100000);
   EXPECT_EQ(result.summary.usable, 0);
