@@ -12,10 +12,10 @@
 namespace graspsim::planner {
 namespace {
 
-double JaccardDistance(const GraspResult& a, const GraspResult& b) {
+double JaccardDistance(const std::vector<Contact>& a, const std::vector<Contact>& b) {
   std::set<std::string> la, lb;
-  for (const Contact& c : a.contacts) la.insert(c.link);
-  for (const Contact& c : b.contacts) lb.insert(c.link);
+  for (const Contact& c : a) la.insert(c.link);
+  for (const Contact& c : b) lb.insert(c.link);
   if (la.empty() && lb.empty()) return 0.0;
   int common = 0;
   for (const std::string& l : la) common += lb.count(l) ? 1 : 0;
@@ -30,21 +30,38 @@ Cell CellOf(const Eigen::Vector3d& p, double size) {
           static_cast<long>(std::floor(p.z() / size))};
 }
 
+// D of two one-hand grasps given as palm pose, joints and contacts
+double HandDistance(const Eigen::Vector3d& pa, const Eigen::Quaterniond& qa,
+                    const Eigen::VectorXd& ja, const std::vector<Contact>& ca,
+                    const Eigen::Vector3d& pb, const Eigen::Quaterniond& qb,
+                    const Eigen::VectorXd& jb, const std::vector<Contact>& cb, double L) {
+  if (ja.size() != jb.size())
+    throw InputError("grasp distance: joint vectors differ in size (" +
+                     std::to_string(ja.size()) + " and " + std::to_string(jb.size()) + ")");
+  const double dp = (pa - pb).norm();
+  const double theta = qa.normalized().angularDistance(qb.normalized());
+  const double dq =
+      ja.size() ? std::sqrt((ja - jb).squaredNorm() / static_cast<double>(ja.size())) : 0.0;
+  const double rot = L * theta, joints = 0.5 * L * dq, links = L * JaccardDistance(ca, cb);
+  return std::sqrt(dp * dp + rot * rot + joints * joints + links * links);
+}
+
 }  // namespace
 
 double GraspDistance(const GraspResult& a, const GraspResult& b, double hand_length_m) {
-  if (a.joints.size() != b.joints.size())
-    throw InputError("grasp distance: joint vectors differ in size (" +
-                     std::to_string(a.joints.size()) + " and " + std::to_string(b.joints.size()) +
-                     ")");
-  const double dp = (a.p_WH - b.p_WH).norm();
-  const double theta = a.q_WH.normalized().angularDistance(b.q_WH.normalized());
-  const double dq = a.joints.size() ? std::sqrt((a.joints - b.joints).squaredNorm() /
-                                                static_cast<double>(a.joints.size()))
-                                    : 0.0;
-  const double L = hand_length_m;
-  const double rot = L * theta, joints = 0.5 * L * dq, links = L * JaccardDistance(a, b);
-  return std::sqrt(dp * dp + rot * rot + joints * joints + links * links);
+  if (a.pair && b.pair) {
+    // two-hand grasps: the larger of the two hands' distances
+    const HandGrasp& a1 = a.pair->first;
+    const HandGrasp& b1 = b.pair->first;
+    const HandGrasp& a2 = a.pair->second;
+    const HandGrasp& b2 = b.pair->second;
+    return std::max(HandDistance(a1.p_WH, a1.q_WH, a1.joints, a1.contacts, b1.p_WH, b1.q_WH,
+                                 b1.joints, b1.contacts, hand_length_m),
+                    HandDistance(a2.p_WH, a2.q_WH, a2.joints, a2.contacts, b2.p_WH, b2.q_WH,
+                                 b2.joints, b2.contacts, hand_length_m));
+  }
+  return HandDistance(a.p_WH, a.q_WH, a.joints, a.contacts, b.p_WH, b.q_WH, b.joints, b.contacts,
+                      hand_length_m);
 }
 
 void GroupGrasps(std::vector<GraspResult>& ranked, double hand_length_m, double distance_m) {

@@ -226,7 +226,10 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   Score(req, g);
   if (std::optional<std::string> why = ObstacleRejection(m, query, X_WL, contact_distance))
     g.rejection = *why;
-  if (g.usable()) ScoreUsableGrasp(m, world, X_WL, g);
+  const bool only_unclosed =
+      !g.contacts.empty() && g.rejection.rfind("not force closure", 0) == 0;
+  if (g.usable() || (req.settings.score_unclosed && only_unclosed))
+    ScoreUsableGrasp(m, world, X_WL, g);
   return g;
 }
 
@@ -321,7 +324,8 @@ Sampled SampleInRounds(const Planner& planner, const PlanRequest& request,
   return out;
 }
 
-// the task quality of the leaders of the first task_quality_groups groups, on the plan's threads
+}  // namespace
+
 void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ranked) {
   const PlanSettings& s = request.settings;
   const std::vector<int> leaders = GroupLeaders(ranked, s.task_quality_groups);
@@ -340,8 +344,6 @@ void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ra
   const std::vector<TaskQuality> task = DeterministicMap(map, make, run);
   for (std::size_t i = 0; i < leaders.size(); ++i) ranked[leaders[i]].task = task[i];
 }
-
-}  // namespace
 
 PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
                 const PlanProgress& progress, const PlanControl& control) {

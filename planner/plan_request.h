@@ -101,6 +101,9 @@ struct PlanSettings {
   /// m: the GCP starts this far before the snapped point along the approach line (farther when
   /// the open hand would otherwise reach the part)
   double standoff = 0.05;
+  /// Also give the grasps rejected only for "not force closure" their palm gap and
+  /// human-likeness (two-hand planning pairs such grasps, planner/two_hands.h).
+  bool score_unclosed = false;
   /// When set, the run stops starting samples once it reads true and returns the samples done
   /// so far (a prefix 0..k-1, as under a time budget); not owned.
   const std::atomic<bool>* cancel = nullptr;

@@ -164,4 +164,9 @@ std::optional<std::string> ObstacleRejection(const PlanModel& m, const HandQuery
                                              const std::vector<Eigen::Isometry3d>& X_WL,
                                              double distance);
 
+/// The task quality of the leaders of the first settings.task_quality_groups groups of a ranked,
+/// grouped list (their contacts, the request's quality parameters and loads), on the plan's
+/// threads.
+void ScoreTaskOfLeaders(const PlanRequest& request, std::vector<GraspResult>& ranked);
+
 }  // namespace graspsim::planner

@@ -102,11 +102,57 @@ json TaskJson(const TaskQuality& t) {
           {"wrench_scale", Optional(t.wrench_scale)}};
 }
 
+json PoseJson(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  return {{"position", Vec3(p)}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+json ContactsJson(const std::vector<Contact>& contacts) {
+  json out = json::array();
+  for (const Contact& c : contacts)
+    out.push_back({{"link", c.link}, {"position", Vec3(c.p_W)}, {"normal", Vec3(c.n_W)}});
+  return out;
+}
+
+// one hand of a two-hand grasp
+json HandGraspJson(const HandGrasp& h) {
+  return {{"id", h.id},
+          {"sample_seed", h.sample_seed},
+          {"grip", h.grip},
+          {"roll_rad", h.roll},
+          {"hand_pose", PoseJson(h.p_WH, h.q_WH)},
+          {"joint_angles_rad", std::vector<double>(h.joints.data(), h.joints.data() + h.joints.size())},
+          {"contacts", ContactsJson(h.contacts)},
+          {"epsilon_alone", h.epsilon},
+          {"approach_distance", h.approach_distance},
+          {"palm_gap", h.palm_gap},
+          {"natural", h.natural ? NaturalJson(*h.natural) : json()}};
+}
+
+json SummaryJson(const PlanSummary& summary) {
+  json rej = json::object();
+  for (const auto& [reason, n] : summary.rejections) rej[reason] = n;
+  return {{"samples", summary.samples},
+          {"force_closure", summary.force_closure},
+          {"usable", summary.usable},
+          {"rejections", rej},
+          {"best_epsilon", summary.best_epsilon ? json(*summary.best_epsilon) : json()},
+          {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()},
+          {"groups", summary.groups},
+          {"diagnosis", summary.diagnosis.empty() ? json() : json(summary.diagnosis)}};
+}
+
 std::string CsvOptional(const std::optional<double>& v) { return v ? Num(*v) : std::string(); }
 
 }  // namespace
 
 Eigen::Isometry3d GraspResult::X_WH() const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = q_WH.normalized().toRotationMatrix();
+  X.translation() = p_WH;
+  return X;
+}
+
+Eigen::Isometry3d HandGrasp::X_WH() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = q_WH.normalized().toRotationMatrix();
   X.translation() = p_WH;
@@ -241,6 +287,18 @@ std::string FormatSummary(const PlanSummary& s) {
   return out.str();
 }
 
+std::string FormatTwoHandSummary(const TwoHandInfo& t) {
+  std::ostringstream out;
+  const auto hand = [&](const char* which, const PlanSummary& s, int candidates) {
+    out << which << s.samples << " samples, " << s.force_closure << " in force closure alone, "
+        << candidates << " candidates to pair\n";
+  };
+  hand("first hand:     ", t.first, t.first_candidates);
+  hand("second hand:    ", t.second, t.second_candidates);
+  out << "pairing:        " << t.pairing << " (the counts below are pairs)\n";
+  return out.str();
+}
+
 std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
   std::ostringstream out;
   int k = 0;
@@ -304,16 +362,22 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
   doc["part_pose"] = {{"position", Vec3(info.X_WP.translation())},
                       {"quaternion_wxyz", {q_WP.w(), q_WP.x(), q_WP.y(), q_WP.z()}}};
   doc["interrupted"] = summary.interrupted;
-  json rej = json::object();
-  for (const auto& [reason, n] : summary.rejections) rej[reason] = n;
-  doc["summary"] = {{"samples", summary.samples},
-                    {"force_closure", summary.force_closure},
-                    {"usable", summary.usable},
-                    {"rejections", rej},
-                    {"best_epsilon", summary.best_epsilon ? json(*summary.best_epsilon) : json()},
-                    {"best_volume", summary.best_volume ? json(*summary.best_volume) : json()},
-                    {"groups", summary.groups},
-                    {"diagnosis", summary.diagnosis.empty() ? json() : json(summary.diagnosis)}};
+  doc["summary"] = SummaryJson(summary);
+  if (info.two_hands) {
+    const TwoHandInfo& t = *info.two_hands;
+    doc["two_hands"] = {
+        {"second_hand", t.second_hand},
+        {"second_dof_names", t.second_dof_names},
+        {"second_approach",
+         {{"point", Vec3(t.second_approach.p_W)},
+          {"normal", Vec3(t.second_approach.n_W)},
+          {"direction", Vec3(t.second_approach.d_W)}}},
+        {"pairing", t.pairing},
+        {"first_alone", SummaryJson(t.first)},
+        {"second_alone", SummaryJson(t.second)},
+        {"first_candidates", t.first_candidates},
+        {"second_candidates", t.second_candidates}};
+  }
   json list = json::array();
   int rank = 0;
   for (const GraspResult& g : grasps) {
@@ -325,14 +389,14 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["roll_rad"] = g.roll;
     // the planner stores unit quaternions and the file keeps them as they are, so a grasp read
     // back (plan --resume) is written again with the same bytes
-    const Eigen::Quaterniond& q = g.q_WH;
-    j["hand_pose"] = {{"position", Vec3(g.p_WH)},
-                      {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+    j["hand_pose"] = PoseJson(g.p_WH, g.q_WH);
     j["joint_angles_rad"] = std::vector<double>(g.joints.data(), g.joints.data() + g.joints.size());
-    json contacts = json::array();
-    for (const Contact& c : g.contacts)
-      contacts.push_back({{"link", c.link}, {"position", Vec3(c.p_W)}, {"normal", Vec3(c.n_W)}});
-    j["contacts"] = contacts;
+    // a two-hand grasp: contacts is the union (first hand's first), re-scorable as it is
+    j["contacts"] = ContactsJson(g.contacts);
+    if (g.pair) {
+      j["hands"] = json::array({HandGraspJson(g.pair->first), HandGraspJson(g.pair->second)});
+      j["hand_gap"] = g.pair->hand_gap;
+    }
     j["mu"] = g.quality.mu;
     j["edges"] = g.quality.edges;
     j["torque_scale"] = g.quality.torque_scale;
@@ -376,7 +440,14 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
   std::ostringstream out;
   out << "rank,id,usable,force_closure,epsilon,volume,contacts,rejection,roll_rad,"
          "px,py,pz,qw,qx,qy,qz,sample_seed,group,group_size,natural,palm,wrap,opposition,"
-         "comfort,closure,palm_gap,gravity_load,wrench_scale\n";
+         "comfort,closure,palm_gap,gravity_load,wrench_scale";
+  const bool two = std::any_of(grasps.begin(), grasps.end(),
+                               [](const GraspResult& g) { return g.pair.has_value(); });
+  // two-hand grasps: the px.. columns are the first hand's, these the hands' own
+  if (two)
+    out << ",hand1_id,hand1_contacts,hand2_id,hand2_contacts,hand2_roll_rad,hand2_px,hand2_py,"
+           "hand2_pz,hand2_qw,hand2_qx,hand2_qy,hand2_qz,hand_gap";
+  out << "\n";
   int rank = 0;
   for (const GraspResult& g : grasps) {
     const Eigen::Quaterniond q = g.q_WH.normalized();
@@ -396,11 +467,66 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
     out << "," << Num(g.palm_gap) << ",";
     if (g.task) out << CsvOptional(g.task->gravity_load) << "," << CsvOptional(g.task->wrench_scale);
     else out << ",";
+    if (two && g.pair) {
+      const HandGrasp& h1 = g.pair->first;
+      const HandGrasp& h2 = g.pair->second;
+      const Eigen::Quaterniond q2 = h2.q_WH.normalized();
+      out << "," << h1.id << "," << h1.contacts.size() << "," << h2.id << "," << h2.contacts.size()
+          << "," << Num(h2.roll) << "," << Num(h2.p_WH.x()) << "," << Num(h2.p_WH.y()) << ","
+          << Num(h2.p_WH.z()) << "," << Num(q2.w()) << "," << Num(q2.x()) << "," << Num(q2.y())
+          << "," << Num(q2.z()) << "," << Num(g.pair->hand_gap);
+    } else if (two) {
+      out << ",,,,,,,,,,,,,";
+    }
     out << "\n";
   }
   return out.str();
 }
 
+namespace {
+
+// a hand's pose, joints and contacts as GraspsJson writes them (a grasp or one of its "hands")
+struct HandState {
+  Eigen::Vector3d p_WH;
+  Eigen::Quaterniond q_WH;
+  Eigen::VectorXd joints;
+  std::vector<Contact> contacts;
+};
+
+HandState ReadHandState(const Reader& r, const json& j, const std::string& at) {
+  HandState h;
+    const json& pose = r.Field(j, at, "hand_pose");
+    h.p_WH = r.Vector(r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position");
+    const json& q = r.Field(pose, at + ".hand_pose", "quaternion_wxyz");
+    if (!q.is_array() || q.size() != 4)
+      r.Fail(at + ".hand_pose.quaternion_wxyz", "an array of 4 numbers", q);
+    h.q_WH = Eigen::Quaterniond(r.Number(q[0], at + ".hand_pose.quaternion_wxyz[0]"),
+                                r.Number(q[1], at + ".hand_pose.quaternion_wxyz[1]"),
+                                r.Number(q[2], at + ".hand_pose.quaternion_wxyz[2]"),
+                                r.Number(q[3], at + ".hand_pose.quaternion_wxyz[3]"));
+    if (std::abs(h.q_WH.norm() - 1) > 1e-6)
+      r.Fail(at + ".hand_pose.quaternion_wxyz", "a unit quaternion", q);
+    const json& joints = r.Field(j, at, "joint_angles_rad");
+    if (!joints.is_array()) r.Fail(at + ".joint_angles_rad", "an array of numbers", joints);
+    h.joints.resize(static_cast<Eigen::Index>(joints.size()));
+    for (std::size_t k = 0; k < joints.size(); ++k)
+      h.joints[static_cast<Eigen::Index>(k)] =
+          r.Number(joints[k], at + ".joint_angles_rad[" + std::to_string(k) + "]");
+    const json& contacts = r.Field(j, at, "contacts");
+    if (!contacts.is_array()) r.Fail(at + ".contacts", "an array", contacts);
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const std::string ck = at + ".contacts[" + std::to_string(k) + "]";
+      Contact c;
+      c.link = r.String(r.Field(contacts[k], ck, "link"), ck + ".link");
+      c.p_W = r.Vector(r.Field(contacts[k], ck, "position"), ck + ".position");
+      c.n_W = r.Vector(r.Field(contacts[k], ck, "normal"), ck + ".normal");
+      if (std::abs(c.n_W.norm() - 1) > 1e-6) r.Fail(ck + ".normal", "a unit vector", contacts[k]["normal"]);
+      h.contacts.push_back(std::move(c));
+    }
+  return h;
+}
+
+}  // namespace
 
 std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
                                          const std::string& name_for_messages) {
@@ -421,34 +547,11 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
     g.sample_seed = seed.get<std::uint64_t>();
     g.grip = r.String(r.Field(j, at, "grip"), at + ".grip");
     g.roll = r.Number(r.Field(j, at, "roll_rad"), at + ".roll_rad");
-    const json& pose = r.Field(j, at, "hand_pose");
-    g.p_WH = r.Vector(r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position");
-    const json& q = r.Field(pose, at + ".hand_pose", "quaternion_wxyz");
-    if (!q.is_array() || q.size() != 4)
-      r.Fail(at + ".hand_pose.quaternion_wxyz", "an array of 4 numbers", q);
-    g.q_WH = Eigen::Quaterniond(r.Number(q[0], at + ".hand_pose.quaternion_wxyz[0]"),
-                                r.Number(q[1], at + ".hand_pose.quaternion_wxyz[1]"),
-                                r.Number(q[2], at + ".hand_pose.quaternion_wxyz[2]"),
-                                r.Number(q[3], at + ".hand_pose.quaternion_wxyz[3]"));
-    if (std::abs(g.q_WH.norm() - 1) > 1e-6)
-      r.Fail(at + ".hand_pose.quaternion_wxyz", "a unit quaternion", q);
-    const json& joints = r.Field(j, at, "joint_angles_rad");
-    if (!joints.is_array()) r.Fail(at + ".joint_angles_rad", "an array of numbers", joints);
-    g.joints.resize(static_cast<Eigen::Index>(joints.size()));
-    for (std::size_t k = 0; k < joints.size(); ++k)
-      g.joints[static_cast<Eigen::Index>(k)] =
-          r.Number(joints[k], at + ".joint_angles_rad[" + std::to_string(k) + "]");
-    const json& contacts = r.Field(j, at, "contacts");
-    if (!contacts.is_array()) r.Fail(at + ".contacts", "an array", contacts);
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-      const std::string ck = at + ".contacts[" + std::to_string(k) + "]";
-      Contact c;
-      c.link = r.String(r.Field(contacts[k], ck, "link"), ck + ".link");
-      c.p_W = r.Vector(r.Field(contacts[k], ck, "position"), ck + ".position");
-      c.n_W = r.Vector(r.Field(contacts[k], ck, "normal"), ck + ".normal");
-      if (std::abs(c.n_W.norm() - 1) > 1e-6) r.Fail(ck + ".normal", "a unit vector", contacts[k]["normal"]);
-      g.contacts.push_back(std::move(c));
-    }
+    HandState state = ReadHandState(r, j, at);
+    g.p_WH = state.p_WH;
+    g.q_WH = state.q_WH;
+    g.joints = std::move(state.joints);
+    g.contacts = std::move(state.contacts);
     g.quality.mu = r.Number(r.Field(j, at, "mu"), at + ".mu");
     const json& edges = r.Field(j, at, "edges");
     if (!edges.is_number_integer()) r.Fail(at + ".edges", "an integer", edges);
@@ -503,6 +606,39 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
       if (!worst.is_number_integer()) r.Fail(task + ".worst_pose", "an integer", worst);
       t.worst_pose = worst.get<int>();
       g.task = t;
+    }
+    if (j.contains("hands")) {
+      const json& hands = j["hands"];
+      if (!hands.is_array() || hands.size() != 2)
+        r.Fail(at + ".hands", "an array of the 2 hands of a two-hand grasp", hands);
+      HandPair pair;
+      for (std::size_t k = 0; k < 2; ++k) {
+        const std::string hk = at + ".hands[" + std::to_string(k) + "]";
+        const json& hj = hands[k];
+        HandGrasp& h = k == 0 ? pair.first : pair.second;
+        HandState hs = ReadHandState(r, hj, hk);
+        h.p_WH = hs.p_WH;
+        h.q_WH = hs.q_WH;
+        h.joints = std::move(hs.joints);
+        h.contacts = std::move(hs.contacts);
+        const json& hid = r.Field(hj, hk, "id");
+        if (!hid.is_number_integer()) r.Fail(hk + ".id", "an integer", hid);
+        h.id = hid.get<int>();
+        const json& hseed = r.Field(hj, hk, "sample_seed");
+        if (!hseed.is_number_unsigned()) r.Fail(hk + ".sample_seed", "an unsigned integer", hseed);
+        h.sample_seed = hseed.get<std::uint64_t>();
+        h.grip = r.String(r.Field(hj, hk, "grip"), hk + ".grip");
+        h.roll = r.Number(r.Field(hj, hk, "roll_rad"), hk + ".roll_rad");
+        if (hj.contains("epsilon_alone")) h.epsilon = r.Number(hj["epsilon_alone"], hk + ".epsilon_alone");
+        if (hj.contains("approach_distance"))
+          h.approach_distance = r.Number(hj["approach_distance"], hk + ".approach_distance");
+        if (hj.contains("palm_gap")) h.palm_gap = r.Number(hj["palm_gap"], hk + ".palm_gap");
+      }
+      if (pair.first.contacts.size() + pair.second.contacts.size() != g.contacts.size())
+        r.Fail(at + ".hands", "the hands' contacts to add up to the grasp's " +
+                   std::to_string(g.contacts.size()) + " contacts", hands);
+      if (j.contains("hand_gap")) pair.hand_gap = r.Number(j["hand_gap"], at + ".hand_gap");
+      g.pair = std::move(pair);
     }
     if (j.contains("shake") && !j["shake"].is_null()) {
       const json& sh = j["shake"];

@@ -45,6 +45,32 @@ struct ShakeOutcome {
   double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
 };
 
+/// One hand's grasp within a two-hand grasp (planner/two_hands.h): its own sample, final pose,
+/// joints and contacts.
+struct HandGrasp {
+  int id = 0;                      ///< the hand's sample index
+  std::uint64_t sample_seed = 0;
+  std::string grip;
+  double roll = 0;                 ///< rotation about this hand's approach direction (rad)
+  Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WH = Eigen::Quaterniond::Identity();
+  Eigen::VectorXd joints;          ///< joint angles (rad), this hand's model order
+  std::vector<Contact> contacts;   ///< this hand's contacts (world frame, inward normals)
+  double epsilon = 0;              ///< of this hand's contacts alone (<= 0 when it cannot hold)
+  double approach_distance = 0;
+  double palm_gap = 0;
+  std::optional<Naturalness> natural;
+  Eigen::Isometry3d X_WH() const;
+};
+
+/// The two hands of a two-hand grasp. The GraspResult that holds it keeps the first hand in its
+/// own fields (id aside) and the union of both hands' contacts, the first hand's first.
+struct HandPair {
+  HandGrasp first, second;
+  /// m: the smallest distance between a shape of one hand and a shape of the other
+  double hand_gap = 0;
+};
+
 /// One sample of the planner: the hand's final pose and joints, its contacts and quality.
 struct GraspResult {
   int id = 0;                      ///< sample index
@@ -71,6 +97,9 @@ struct GraspResult {
   int group = 0;                   ///< distinct-grasp group, 1-based (0: not usable, not grouped)
   int group_size = 0;              ///< grasps in that group
   std::optional<ShakeOutcome> shake;
+  /// Set for a two-hand grasp: both hands; id is then first.id * samples per hand + second.id
+  /// and contacts the union of both hands' contacts.
+  std::optional<HandPair> pair;
 
   bool usable() const { return rejection.empty(); }
   Eigen::Isometry3d X_WH() const;
@@ -145,6 +174,16 @@ std::string FormatSummary(const PlanSummary& summary);
 /// one line each: "#k id I group of N eps E natural S palm G mm task T"; empty without groups.
 std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n);
 
+/// What grasps.json records about a two-hand run (planner/two_hands.h).
+struct TwoHandInfo {
+  std::string second_hand;         ///< the second hand model's name
+  std::vector<std::string> second_dof_names;
+  ApproachLine second_approach;
+  std::string pairing;             ///< how pairs were chosen, e.g. "16 x 16, refine 4"
+  PlanSummary first, second;       ///< each hand alone
+  int first_candidates = 0, second_candidates = 0;
+};
+
 /// What grasps.json records about the run besides the grasps.
 struct RunInfo {
   std::string scene;               ///< scene file as given
@@ -154,7 +193,12 @@ struct RunInfo {
   PlanSettings settings;
   ApproachLine approach;
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< part pose of the grasps
+  std::optional<TwoHandInfo> two_hands;   ///< set for a two-hand run
 };
+
+/// Each hand alone and the pairing, as the CLI prints it before the pairs' summary (lines
+/// ending in '\n').
+std::string FormatTwoHandSummary(const TwoHandInfo& info);
 
 /// The whole document as JSON text (2-space indentation, trailing newline).
 std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,

@@ -216,10 +216,64 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
   return r;
 }
 
+planner::SceneSpec SecondHandScene(const planner::SceneSpec& scene) {
+  if (!scene.second_hand) throw InputError(scene.file, 0, "the scene has no second_hand");
+  planner::SceneSpec second = scene;
+  second.hand = scene.second_hand->hand;
+  second.grip = scene.second_hand->grip;
+  second.grip_line = scene.second_hand->grip_line;
+  second.approach = scene.second_hand->approach;
+  second.second_hand.reset();
+  return second;
+}
+
+namespace {
+
+// "16 x 16 most promising, coordinate ascent from the best 4" or "exhaustive"
+std::string PairingText(const planner::TwoHandSettings& p) {
+  if (p.exhaustive) return "exhaustive";
+  return std::to_string(p.candidates) + " x " + std::to_string(p.candidates) +
+         " most promising, coordinate ascent from the best " + std::to_string(p.refine);
+}
+
+PlannedScene PlanSceneTwoHands(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                               const planner::PlanProgress& progress,
+                               const planner::PlanControl& control) {
+  if (control.resume)
+    throw InputError(scene.file, scene.second_hand->line,
+                     "plan --resume: two-hand plans cannot be resumed yet (plan again)");
+  if (scene.shake.enabled)
+    throw InputError(scene.file, scene.second_hand->line,
+                     "shake.enabled: the shake test holds the part with one hand; two-hand "
+                     "grasps are not shaken yet (set shake.enabled: false)");
+  const planner::SceneSpec second_scene = SecondHandScene(scene);
+  PlannedScene plan{scene, {}, SceneHand(scene), {}, std::nullopt};
+  plan.request = ScenePlanRequest(scene, meshes, plan.hand);
+  SecondHandPlan second{SceneHand(second_scene), {}, {}};
+  second.request = ScenePlanRequest(second_scene, meshes, second.hand);
+  const planner::TwoHandResult r =
+      planner::PlanTwoHands(plan.request, plan.hand, second.request, second.hand,
+                            scene.second_hand->pairs, progress);
+  plan.result = r.pairs;
+  second.info.second_hand = second.hand.name();
+  for (const hand::Dof& d : second.hand.dofs()) second.info.second_dof_names.push_back(d.name);
+  second.info.second_approach = r.second_approach;
+  second.info.pairing = PairingText(scene.second_hand->pairs);
+  second.info.first = r.first;
+  second.info.second = r.second;
+  second.info.first_candidates = r.first_candidates;
+  second.info.second_candidates = r.second_candidates;
+  plan.second = std::move(second);
+  return plan;
+}
+
+}  // namespace
+
 PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                        const planner::PlanProgress& progress,
                        const planner::PlanControl& control) {
-  PlannedScene plan{scene, {}, SceneHand(scene), {}};
+  if (scene.second_hand) return PlanSceneTwoHands(scene, meshes, progress, control);
+  PlannedScene plan{scene, {}, SceneHand(scene), {}, std::nullopt};
   plan.request = ScenePlanRequest(scene, meshes, plan.hand);
   plan.result = planner::Plan(plan.request, plan.hand, progress, control);
   if (scene.shake.enabled && !plan.result.summary.interrupted) {
@@ -255,6 +309,7 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
   info.settings = plan.request.settings;
   info.approach = plan.result.approach;
   info.X_WP = plan.request.X_WP;
+  if (plan.second) info.two_hands = plan.second->info;
   const std::string json = (fs::path(dir) / "grasps.json").string();
   sim::WriteFileAtomically(json, planner::GraspsJson(info, plan.result.summary, plan.result.grasps));
   written.push_back(json);
@@ -272,7 +327,8 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
     shots.view = plan.scene.render.view;
     for (const std::string& p :
          planner::WriteGraspSnapshots(dir, plan.request, plan.hand, plan.result.grasps,
-                                      plan.result.approach.d_W, shots))
+                                      plan.result.approach.d_W, shots,
+                                      plan.second ? &plan.second->hand : nullptr))
       written.push_back(p);
   }
   return written;

@@ -115,13 +115,21 @@ planner::ApproachRequest SceneApproach(const planner::SceneSpec& scene, const Sc
 
 // ---- plan -------------------------------------------------------------------------------------
 
+/// The second hand of a two-hand plan: its model, its request and what the pairing recorded.
+struct SecondHandPlan {
+  hand::HandModel hand;
+  planner::PlanRequest request;
+  planner::TwoHandInfo info;
+};
+
 /// A planning run's request built from the scene (meshes, world poses, quality parameters), its
-/// hand, and the ranked result.
+/// hand, and the ranked result; for a scene with a second hand, result holds the ranked pairs.
 struct PlannedScene {
   planner::SceneSpec scene;
   planner::PlanRequest request;
   hand::HandModel hand;
   planner::PlanResult result;
+  std::optional<SecondHandPlan> second;
 };
 
 /// The request for a scene: throws InputError "file:line: ..." when the scene lacks a grip or an
@@ -129,7 +137,12 @@ struct PlannedScene {
 planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                                       const hand::HandModel& hand);
 
-/// Plans the scene (ScenePlanRequest, then planner::Plan), then shakes the best
+/// The scene as the second hand sees it: hand, grip and approach replaced by second_hand's.
+/// Throws InputError naming the file when the scene has no second hand.
+planner::SceneSpec SecondHandScene(const planner::SceneSpec& scene);
+
+/// Plans the scene (ScenePlanRequest, then planner::Plan; with a second hand
+/// planner::PlanTwoHands, shaking nothing), then shakes the best
 /// scene.shake.top usable grasps when scene.shake.enabled (not when interrupted). progress and
 /// control as planner::Plan.
 PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,

@@ -50,6 +50,9 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
     planner::GraspResult& g = grasps[i];
     if (!g.usable()) continue;
+    if (g.pair)
+      throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
+                       "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
     planner::ShakeParams params = scene.shake.params;
     params.mu = g.quality.mu;
     g.shake = planner::ShakeTest(hand, g, part, params);

@@ -141,6 +141,7 @@ void RunPlan(const PlanOptions& o) {
             << (s.query_mode == sim::QueryMode::kReference ? "reference" : "fast") << ", "
             << s.threads << (s.threads == 1 ? " thread" : " threads") << ", seed " << s.seed
             << ")\n";
+  if (plan.second) std::cout << planner::FormatTwoHandSummary(plan.second->info);
   std::cout << planner::FormatSummary(plan.result.summary);
   std::cout << planner::FormatBestOfGroups(plan.result.grasps, scene.output.top);
   if (scene.shake.enabled) {

@@ -19,7 +19,7 @@ const sim::Colour kContactColour{0.10f, 0.60f, 0.20f};
 
 // the part, the hand and the contacts: what the camera frames (obstacles may be far larger)
 sim::RenderScene Framed(const PlanRequest& request, const hand::HandModel& hand,
-                        const GraspResult& grasp) {
+                        const GraspResult& grasp, const hand::HandModel* second_hand) {
   sim::RenderScene scene;
   sim::RenderMesh part;
   part.mesh = request.part_mesh_P;
@@ -27,6 +27,8 @@ sim::RenderScene Framed(const PlanRequest& request, const hand::HandModel& hand,
   part.colour = kPartColour;
   scene.meshes.push_back(std::move(part));
   AddHandToScene(scene, hand, grasp.joints, grasp.X_WH());
+  if (grasp.pair && second_hand)
+    AddHandToScene(scene, *second_hand, grasp.pair->second.joints, grasp.pair->second.X_WH());
   const double size = sim::Bounds(request.part_mesh_P).extent().norm();
   const double mu = grasp.quality.mu;
   for (const Contact& c : grasp.contacts) {
@@ -39,8 +41,8 @@ sim::RenderScene Framed(const PlanRequest& request, const hand::HandModel& hand,
 }  // namespace
 
 sim::RenderScene GraspScene(const PlanRequest& request, const hand::HandModel& hand,
-                            const GraspResult& grasp) {
-  sim::RenderScene scene = Framed(request, hand, grasp);
+                            const GraspResult& grasp, const hand::HandModel* second_hand) {
+  sim::RenderScene scene = Framed(request, hand, grasp, second_hand);
   for (const PlanObstacle& o : request.obstacles) {
     sim::RenderMesh m;
     m.mesh = o.mesh_B;
@@ -55,17 +57,18 @@ sim::RenderScene GraspScene(const PlanRequest& request, const hand::HandModel& h
 
 sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
                        const hand::HandModel& hand, const GraspResult& grasp, sim::View view,
-                       const Eigen::Vector3d& approach_W) {
-  const sim::Camera camera =
-      sim::FrameScene(Framed(request, hand, grasp), view, renderer.aspect(), approach_W);
-  return renderer.Render(GraspScene(request, hand, grasp), camera);
+                       const Eigen::Vector3d& approach_W, const hand::HandModel* second_hand) {
+  const sim::Camera camera = sim::FrameScene(Framed(request, hand, grasp, second_hand), view,
+                                             renderer.aspect(), approach_W);
+  return renderer.Render(GraspScene(request, hand, grasp, second_hand), camera);
 }
 
 std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanRequest& request,
                                              const hand::HandModel& hand,
                                              const std::vector<GraspResult>& ranked,
                                              const Eigen::Vector3d& approach_W,
-                                             const SnapshotSettings& settings) {
+                                             const SnapshotSettings& settings,
+                                             const hand::HandModel* second_hand) {
   std::vector<std::string> written;
   // the best grasp of each of the first `top` groups; without usable grasps, the first ones
   std::vector<int> shown = GroupLeaders(ranked, settings.top);
@@ -79,7 +82,8 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
   std::vector<std::string> captions;
   for (int i = 0; i < n; ++i) {
     const GraspResult& g = ranked[shown[i]];
-    images.push_back(RenderGrasp(renderer, request, hand, g, settings.view, approach_W));
+    images.push_back(
+        RenderGrasp(renderer, request, hand, g, settings.view, approach_W, second_hand));
     char name[64];
     std::snprintf(name, sizeof name, "grasp_%02d_id%d.png", i + 1, g.id);
     const std::string path = (std::filesystem::path(dir) / name).string();
@@ -87,7 +91,11 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
     written.push_back(path);
     char caption[160];
     std::snprintf(caption, sizeof caption, "#%d  id %d  eps %.4f", i + 1, g.id, g.epsilon);
-    std::string second = g.usable() ? std::to_string(g.contacts.size()) + " contacts" : g.rejection;
+    const std::string count =
+        g.pair ? std::to_string(g.pair->first.contacts.size()) + "+" +
+                     std::to_string(g.pair->second.contacts.size())
+               : std::to_string(g.contacts.size());
+    std::string second = g.usable() ? count + " contacts" : g.rejection;
     if (g.group > 0) {
       char extra[96];
       std::snprintf(extra, sizeof extra, ", group of %d", g.group_size);

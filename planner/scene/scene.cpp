@@ -161,8 +161,8 @@ const std::vector<std::string>& BuiltInHands() {
   return k;
 }
 
-HandSpec ReadHand(const Context& ctx, const Value& v) {
-  const Section s(ctx, v, {"name", "file", "side", "size"});
+// the hand keys (name, file, side, size) of a section that may hold others
+HandSpec ReadHandKeys(const Context& ctx, const Value& v, const Section& s) {
   HandSpec hand;
   hand.line = v.line;
   if (s.Has("name") && s.Has("file")) {
@@ -218,6 +218,11 @@ HandSpec ReadHand(const Context& ctx, const Value& v) {
   return hand;
 }
 
+HandSpec ReadHand(const Context& ctx, const Value& v) {
+  const Section s(ctx, v, {"name", "file", "side", "size"});
+  return ReadHandKeys(ctx, v, s);
+}
+
 ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"point", "suggested", "tilt_deg", "direction"});
   ApproachSpec a;
@@ -250,6 +255,56 @@ ApproachSpec ReadApproach(const Context& ctx, const Value& v) {
   }
   if (auto d = s.Get("direction")) a.direction_P = Direction(ctx, *d);
   return a;
+}
+
+// a grip name: canonical, or (with a hand file) as given; `hand_file` says which
+std::string ReadGrip(const Context& ctx, const Value& v, bool hand_file) {
+  const std::string given = String(ctx, v);
+  const std::string grip = hand::CanonicalGripName(given);
+  if (!grip.empty()) return grip;
+  if (hand_file) return given;  // a hand file may define its own grips; the hand loader checks
+  Fail(ctx, v.line,
+       v.path + ": unknown grip type \"" + given + "\"" + DidYouMean(given, hand::GripNames()) +
+           " (expected one of " + JoinQuoted(hand::GripNames()) + ")");
+}
+
+SecondHandSpec ReadSecondHand(const Context& ctx, const Value& v, const HandSpec& first,
+                              const std::string& first_grip, int first_grip_line) {
+  const Section s(ctx, v, {"name", "file", "side", "size", "grip", "approach", "candidates",
+                           "refine", "pairing", "clearance_mm"});
+  SecondHandSpec h;
+  h.line = v.line;
+  h.hand = ReadHandKeys(ctx, v, s);
+  if (!s.Has("side"))
+    h.hand.choice.side = first.choice.side == hand::Side::kRight ? hand::Side::kLeft : hand::Side::kRight;
+  if (!s.Has("name") && !s.Has("file")) {
+    h.hand.choice.name = first.choice.name;
+    h.hand.choice.file = first.choice.file;
+  }
+  if (!s.Has("size")) {
+    h.hand.choice.length_m = first.choice.length_m;
+    h.hand.choice.breadth_m = first.choice.breadth_m;
+    h.hand.percentile = first.percentile;
+  }
+  h.grip = first_grip;
+  h.grip_line = first_grip_line;
+  if (auto g = s.Get("grip")) {
+    h.grip = ReadGrip(ctx, *g, !h.hand.choice.file.empty());
+    h.grip_line = g->line;
+  }
+  if (!s.Has("approach"))
+    Fail(ctx, v.line,
+         v.path + ": missing required key \"approach\" (the second hand's own approach: "
+                  "{point: [x, y, z]} on the part, with tilt_deg or direction)");
+  h.approach = ReadApproach(ctx, s.Require("approach"));
+  if (auto x = s.Get("candidates")) h.pairs.candidates = PositiveInt(ctx, *x, 100000);
+  if (auto x = s.Get("refine"))
+    h.pairs.refine = static_cast<int>(Integer(ctx, *x, 0, 1000, "an integer in [0, 1000]"));
+  if (auto x = s.Get("pairing"))
+    h.pairs.exhaustive = Choice<bool>(ctx, *x, {{"promising", false}, {"exhaustive", true}});
+  if (auto x = s.Get("clearance_mm"))
+    h.pairs.clearance = kMm * NumberIn(ctx, *x, 0, 100, false, false, "a distance in mm in [0, 100]");
+  return h;
 }
 
 PlanSettings ReadPlanner(const Context& ctx, const Value& v) {
@@ -549,8 +604,8 @@ SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_m
   }
   const Section s(ctx, top,
                   {"name", "description", "units", "part", "obstacles", "assembly_path", "hand",
-                   "grip", "approach", "planner", "quality", "shake", "color", "render",
-                   "output"});
+                   "grip", "approach", "second_hand", "planner", "quality", "shake", "color",
+                   "render", "output"});
 
   SceneSpec scene;
   scene.file = name_for_messages;
@@ -565,20 +620,12 @@ SceneSpec ParseScene(const std::string& yaml_text, const std::string& name_for_m
   if (auto x = s.Get("assembly_path")) scene.assembly_path = ReadAssemblyPath(ctx, *x);
   if (auto x = s.Get("hand")) scene.hand = ReadHand(ctx, *x);
   if (auto x = s.Get("grip")) {
-    const std::string given = String(ctx, *x);
-    scene.grip = hand::CanonicalGripName(given);
+    scene.grip = ReadGrip(ctx, *x, !scene.hand.choice.file.empty());
     scene.grip_line = x->line;
-    if (scene.grip.empty()) {
-      if (!scene.hand.choice.file.empty()) {
-        scene.grip = given;  // a hand file may define its own grips; the hand loader checks
-      } else {
-        Fail(ctx, x->line,
-             "grip: unknown grip type \"" + given + "\"" + DidYouMean(given, hand::GripNames()) +
-                 " (expected one of " + JoinQuoted(hand::GripNames()) + ")");
-      }
-    }
   }
   if (auto x = s.Get("approach")) scene.approach = ReadApproach(ctx, *x);
+  if (auto x = s.Get("second_hand"))
+    scene.second_hand = ReadSecondHand(ctx, *x, scene.hand, scene.grip, scene.grip_line);
   // an absent section reads as an empty one: the same defaults either way
   scene.planner = ReadPlanner(ctx, s.Get("planner").value_or(Value{YAML::Node(YAML::NodeType::Map), "planner", 0}));
   scene.quality.mu = scene.part.friction.value_or(scene.quality.mu);

@@ -19,6 +19,7 @@
 #include "planner/plan_request.h"
 #include "planner/quality/quality.h"
 #include "planner/shake/shake.h"
+#include "planner/two_hands.h"
 #include "sim/feasibility.h"
 #include "sim/renderer.h"
 
@@ -82,6 +83,17 @@ struct ApproachSpec {
 /// Rotates the approach direction d_P (part frame) by tilt(0) about the part's x axis, then by
 /// tilt(1) about its y axis (radians): d' = Ry(tilt1) Rx(tilt0) d.
 Eigen::Vector3d TiltApproach(const Eigen::Vector3d& d_P, const Eigen::Vector2d& tilt);
+
+/// The second_hand section: a second hand with its own side, size, grip and approach, and how
+/// its grasps are paired with the first hand's (planner/two_hands.h).
+struct SecondHandSpec {
+  HandSpec hand;                   ///< side defaults to the first hand's other side
+  std::string grip;                ///< canonical grip name; defaults to the scene's grip
+  int grip_line = 0;
+  ApproachSpec approach;           ///< required
+  TwoHandSettings pairs;
+  int line = 0;                    ///< line of the `second_hand:` key
+};
 
 /// The quality section: the friction pyramid and how torques are scaled. The torque origin and
 /// scale themselves depend on the part's mesh and pose and are resolved with it
@@ -150,6 +162,8 @@ struct SceneSpec {
   std::string grip;                ///< canonical grip name (e.g. "Spherical Grip"); empty = unset
   int grip_line = 0;
   std::optional<ApproachSpec> approach;
+  /// A second hand: set, `plan` plans two-hand grasps.
+  std::optional<SecondHandSpec> second_hand;
   /// Planner settings (threads 0 = all cores; 200 samples when neither grasps nor time_s).
   PlanSettings planner;
   QualitySpec quality;
