@@ -25,6 +25,7 @@ namespace graspsim::planner {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -122,6 +123,63 @@ TEST(SceneErrors, AZeroTaskWrenchIsAnErrorAtItsLine) {
     EXPECT_THAT(e.what(), StartsWith("t.yaml:4:"));
     EXPECT_THAT(e.what(), HasSubstr("a non-zero force_n or torque_nm"));
   }
+}
+
+TEST(SceneSecondHand, IsAbsentByDefaultSoOneHandPlansAsBefore) {
+  EXPECT_FALSE(Parse(Lines({kPart, "grip: Spherical Grip", "approach: {point: [0, 0, 0.15]}"}))
+                   .second_hand.has_value());
+}
+
+TEST(SceneSecondHand, TakesItsOwnSideSizeGripAndApproachWithTheFirstHandsAsDefaults) {
+  const SceneSpec s = Parse(Lines({
+      kPart, "units: mm", "hand: {side: right, size: p5_female}", "grip: Spherical Grip",
+      "approach: {point: [10, 0, 150]}",
+      "second_hand:",
+      "  approach: {point: [-10, 0, 150], tilt_deg: [0, 20]}",
+      "  clearance_mm: 5",
+      "  candidates: 8",
+      "  pairing: exhaustive"}));
+  ASSERT_TRUE(s.second_hand.has_value());
+  const SecondHandSpec& h = *s.second_hand;
+  EXPECT_EQ(h.line, 6);
+  EXPECT_EQ(h.hand.choice.side, hand::Side::kLeft) << "the first hand's other side";
+  EXPECT_EQ(h.hand.choice.name, "human");
+  EXPECT_EQ(h.hand.choice.length_m, s.hand.choice.length_m);
+  EXPECT_EQ(h.hand.percentile, "p5_female");
+  EXPECT_EQ(h.grip, "Spherical Grip");
+  EXPECT_TRUE(h.approach.p_PA.isApprox(Eigen::Vector3d(-0.01, 0, 0.15)));
+  EXPECT_NEAR(h.approach.tilt(1), 20 * kPi / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(h.pairs.clearance, 0.005);
+  EXPECT_EQ(h.pairs.candidates, 8);
+  EXPECT_TRUE(h.pairs.exhaustive);
+
+  const SceneSpec t = Parse(Lines({
+      kPart, "grip: Spherical Grip", "approach: {point: [0, 0, 0.15]}",
+      "second_hand: {side: right, size: p95_male, grip: tip_pinch,",
+      "              approach: {point: [0, 0, 0.1], direction: [1, 0, 0]}}"}));
+  EXPECT_EQ(t.second_hand->hand.choice.side, hand::Side::kRight);
+  EXPECT_EQ(t.second_hand->hand.percentile, "p95_male");
+  EXPECT_EQ(t.second_hand->grip, "Tip Pinch");
+  EXPECT_EQ(t.second_hand->grip_line, 4);
+  ASSERT_TRUE(t.second_hand->approach.direction_P.has_value());
+  EXPECT_FALSE(t.second_hand->pairs.exhaustive);
+}
+
+TEST(SceneSecondHand, AMissingApproachOrAWrongKeyIsAnErrorAtItsLine) {
+  EXPECT_EQ(ErrorOf(Lines({kPart, "grip: Spherical Grip", "approach: {point: [0, 0, 0.15]}",
+                           "second_hand:", "  side: left"})),
+            "t.yaml:4: second_hand: missing required key \"approach\" (the second hand's own "
+            "approach: {point: [x, y, z]} on the part, with tilt_deg or direction)");
+  EXPECT_THAT(ErrorOf(Lines({kPart, "second_hand:", "  approach: {point: [0, 0, 0.1]}",
+                             "  candidate: 4"})),
+              AllOf(StartsWith("t.yaml:4: "), HasSubstr("candidate"), HasSubstr("candidates")));
+  EXPECT_THAT(ErrorOf(Lines({kPart, "second_hand:", "  approach: {pont: [0, 0, 0.1]}"})),
+              StartsWith("t.yaml:3: "));
+  EXPECT_THAT(ErrorOf(Lines({kPart, "second_hand: {grip: Sferical Grip, approach: {point: [0, 0, 0]}}"})),
+              AllOf(StartsWith("t.yaml:2: second_hand.grip: unknown grip type"),
+                    HasSubstr("Spherical Grip")));
+  EXPECT_THAT(ErrorOf(Lines({kPart, "second_hand: {pairing: all, approach: {point: [0, 0, 0]}}"})),
+              StartsWith("t.yaml:2: "));
 }
 
 TEST(SceneDefaults, PartFrictionIsTheDefaultMuAndQualityMuOverridesIt) {
