@@ -136,8 +136,8 @@ std::vector<PlacedShape> PlaceShapes(const hand::HandModel& hand,
   return out;
 }
 
-// the smallest gap, or anything above `enough` (m) once every pair of shapes is known to be
-// farther apart than that
+// the smallest gap between two sets of shapes (m); with a finite `enough`, any value above
+// `enough` once every pair of shapes is known to be farther apart than that
 double Gap(const std::vector<PlacedShape>& a, const std::vector<PlacedShape>& b, double enough) {
   double gap = std::numeric_limits<double>::infinity();
   for (const PlacedShape& sa : a) {
@@ -207,7 +207,7 @@ GraspResult EvaluatePair(const PairContext& c, int i, int j) {
       PlaceShapes(c.first.hand, hand::LinkPoses(c.first.hand, a.X_WH(), a.joints));
   pair.hand_gap = Gap(first_shapes,
                       PlaceShapes(c.second.hand, hand::LinkPoses(c.second.hand, b.X_WH(), b.joints)),
-                      c.settings.clearance);
+                      std::numeric_limits<double>::infinity());
   g.pair = pair;
   if (pair.hand_gap < c.settings.clearance) {
     g.rejection = "hands touch each other";

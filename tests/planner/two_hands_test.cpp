@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <map>
+#include <variant>
 
 #include "hand/kinematics.h"
 #include "planner/quality/quality.h"
 #include "planner/sampling.h"
+#include "sim/error.h"
 #include "tests/planner/test_gripper.h"
 #include "tests/planner/test_meshes.h"
 
@@ -65,32 +67,68 @@ TEST(TwoHands, FindForceClosureOnABarWhereNeitherHandAloneDoes) {
   EXPECT_GT(best.pair->hand_gap, pairs.clearance);
 }
 
-TEST(TwoHands, RejectPairsWhoseHandsOverlap) {
-  // both grippers on the same spot: wherever both get to, one is inside the other
+// An upper bound (m) on the distance between two hands, independent of sim::ShapeDistance:
+// the closest pair of points sampled on their shapes' cores (segments, rectangles; spacing
+// under 2 mm on the gripper) minus the radii. The true gap is at most this and at least this
+// minus the sampling spacing.
+double SampledHandGap(const hand::HandModel& hand, const HandGrasp& a, const HandGrasp& b) {
+  struct Sample {
+    Vector3d p;
+    double r;
+  };
+  const auto samples = [&](const HandGrasp& g) {
+    std::vector<Sample> out;
+    for (const hand::PlacedShape& ps :
+         hand::ShapePoses(hand, hand::LinkPoses(hand, g.X_WH(), g.joints))) {
+      const sim::ConvexShape& shape = hand.links()[ps.link].shapes[ps.shape].shape;
+      if (const auto* c = std::get_if<sim::Capsule>(&shape)) {
+        for (int i = 0; i <= 40; ++i)
+          out.push_back({ps.X_WS * Vector3d(0, 0, c->half_length() * (2.0 * i / 40 - 1)), c->radius()});
+      } else {
+        const auto& r = std::get<sim::Rss>(shape);
+        for (int i = 0; i <= 40; ++i)
+          for (int j = 0; j <= 20; ++j)
+            out.push_back({ps.X_WS * Vector3d(r.half_x() * (2.0 * i / 40 - 1),
+                                              r.half_y() * (2.0 * j / 20 - 1), 0),
+                           r.radius()});
+      }
+    }
+    return out;
+  };
+  const std::vector<Sample> sa = samples(a), sb = samples(b);
+  double best = 1e9;
+  for (const Sample& x : sa)
+    for (const Sample& y : sb) best = std::min(best, (x.p - y.p).norm() - x.r - y.r);
+  return best;
+}
+
+TEST(TwoHands, RejectPairsWhoseHandsTouchAndKeepOnlyPairsThatClearEachOther) {
+  // both grippers aimed at one spot: most pairs overlap, a few stack one above the other
   TwoHandSettings pairs;
   pairs.exhaustive = true;
   const TwoHandResult r = PlanBar(0.1, 0.1, 12, pairs);
   ASSERT_GT(r.first_candidates, 0);
-  EXPECT_EQ(Usable(r.pairs), 0);
   ASSERT_GT(r.pairs.summary.rejections.count("hands touch each other"), 0u);
   const hand::HandModel gripper = testing::Gripper();
-  int overlapping = 0;
+  constexpr double kSpacing = 2e-3;
+  int touching = 0;
   for (const GraspResult& g : r.pairs.grasps) {
     ASSERT_TRUE(g.pair);
-    const double gap = HandGap(
-        gripper, hand::LinkPoses(gripper, g.pair->first.X_WH(), g.pair->first.joints), gripper,
-        hand::LinkPoses(gripper, g.pair->second.X_WH(), g.pair->second.joints));
-    if (gap < pairs.clearance) {
-      ++overlapping;
-      EXPECT_EQ(g.rejection, "hands touch each other");
+    const double sampled = SampledHandGap(gripper, g.pair->first, g.pair->second);
+    if (g.rejection == "hands touch each other") {
+      ++touching;
+      EXPECT_LT(sampled, pairs.clearance + kSpacing) << g.id;
+    } else {
+      EXPECT_GE(sampled, pairs.clearance) << g.id;
     }
   }
-  EXPECT_GT(overlapping, 0);
+  EXPECT_GT(touching, 0);
 }
 
 TEST(TwoHands, HandGapIsNegativeForOverlappingHandsAndTheDistanceForSeparatedOnes) {
   const hand::HandModel gripper = testing::Gripper();
-  const Eigen::VectorXd q = gripper.GetGrip("Pinch").q_open;
+  // closed, the fingers lean inwards: the palm plates are the outermost shapes along x
+  const Eigen::VectorXd q = gripper.GetGrip("Pinch").q_closed;
   Isometry3d X_WH = Isometry3d::Identity();
   const auto at = [&](double x) {
     X_WH.translation() = Vector3d(x, 0, 0);
