@@ -141,7 +141,7 @@ TEST(SceneSecondHand, TakesItsOwnSideSizeGripAndApproachWithTheFirstHandsAsDefau
       "  pairing: exhaustive"}));
   ASSERT_TRUE(s.second_hand.has_value());
   const SecondHandSpec& h = *s.second_hand;
-  EXPECT_EQ(h.line, 6);
+  EXPECT_EQ(h.line, 7) << "the section's first line, as every section reports";
   EXPECT_EQ(h.hand.choice.side, hand::Side::kLeft) << "the first hand's other side";
   EXPECT_EQ(h.hand.choice.name, "human");
   EXPECT_EQ(h.hand.choice.length_m, s.hand.choice.length_m);
@@ -168,7 +168,7 @@ TEST(SceneSecondHand, TakesItsOwnSideSizeGripAndApproachWithTheFirstHandsAsDefau
 TEST(SceneSecondHand, AMissingApproachOrAWrongKeyIsAnErrorAtItsLine) {
   EXPECT_EQ(ErrorOf(Lines({kPart, "grip: Spherical Grip", "approach: {point: [0, 0, 0.15]}",
                            "second_hand:", "  side: left"})),
-            "t.yaml:4: second_hand: missing required key \"approach\" (the second hand's own "
+            "t.yaml:5: second_hand: missing required key \"approach\" (the second hand's own "
             "approach: {point: [x, y, z]} on the part, with tilt_deg or direction)");
   EXPECT_THAT(ErrorOf(Lines({kPart, "second_hand:", "  approach: {point: [0, 0, 0.1]}",
                              "  candidate: 4"})),
@@ -554,7 +554,7 @@ TEST(SceneErrors, UnknownKeysNameTheKeyAndSuggestTheClosest) {
   EXPECT_EQ(ErrorOf(Lines({kPart, "", "obstacels: []"})),
             "t.yaml:3: unknown key \"obstacels\"; did you mean \"obstacles\"? (expected one of "
             "name, description, units, part, obstacles, assembly_path, hand, grip, approach, "
-            "planner, quality, shake, color, render or output)");
+            "second_hand, planner, quality, shake, color, render or output)");
   EXPECT_THAT(ErrorOf(Lines({kPart, "planner:", "  seed: 1", "  thraeds: 4"})),
               StartsWith("t.yaml:4: planner: unknown key \"thraeds\"; did you mean \"threads\"?"));
   EXPECT_THAT(ErrorOf(Lines({"part:", "  mseh: meshes/cylinder.stl"})),
