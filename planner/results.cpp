@@ -485,8 +485,13 @@ std::string GraspsCsv(const std::vector<GraspResult>& grasps) {
 
 namespace {
 
-// a hand's pose, joints and contacts as GraspsJson writes them (a grasp or one of its "hands")
+// a hand's sample, pose, joints and contacts as GraspsJson writes them (a grasp or one of its
+// "hands")
 struct HandState {
+  int id = 0;
+  std::uint64_t sample_seed = 0;
+  std::string grip;
+  double roll = 0;
   Eigen::Vector3d p_WH;
   Eigen::Quaterniond q_WH;
   Eigen::VectorXd joints;
@@ -495,6 +500,14 @@ struct HandState {
 
 HandState ReadHandState(const Reader& r, const json& j, const std::string& at) {
   HandState h;
+  const json& id = r.Field(j, at, "id");
+  if (!id.is_number_integer()) r.Fail(at + ".id", "an integer", id);
+  h.id = id.get<int>();
+  const json& seed = r.Field(j, at, "sample_seed");
+  if (!seed.is_number_unsigned()) r.Fail(at + ".sample_seed", "an unsigned integer", seed);
+  h.sample_seed = seed.get<std::uint64_t>();
+  h.grip = r.String(r.Field(j, at, "grip"), at + ".grip");
+  h.roll = r.Number(r.Field(j, at, "roll_rad"), at + ".roll_rad");
     const json& pose = r.Field(j, at, "hand_pose");
     h.p_WH = r.Vector(r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position");
     const json& q = r.Field(pose, at + ".hand_pose", "quaternion_wxyz");
@@ -539,15 +552,11 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
     const std::string at = "grasps[" + std::to_string(i) + "]";
     const json& j = list[i];
     GraspResult g;
-    const json& id = r.Field(j, at, "id");
-    if (!id.is_number_integer()) r.Fail(at + ".id", "an integer", id);
-    g.id = id.get<int>();
-    const json& seed = r.Field(j, at, "sample_seed");
-    if (!seed.is_number_unsigned()) r.Fail(at + ".sample_seed", "an unsigned integer", seed);
-    g.sample_seed = seed.get<std::uint64_t>();
-    g.grip = r.String(r.Field(j, at, "grip"), at + ".grip");
-    g.roll = r.Number(r.Field(j, at, "roll_rad"), at + ".roll_rad");
     HandState state = ReadHandState(r, j, at);
+    g.id = state.id;
+    g.sample_seed = state.sample_seed;
+    g.grip = std::move(state.grip);
+    g.roll = state.roll;
     g.p_WH = state.p_WH;
     g.q_WH = state.q_WH;
     g.joints = std::move(state.joints);
@@ -621,14 +630,10 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
         h.q_WH = hs.q_WH;
         h.joints = std::move(hs.joints);
         h.contacts = std::move(hs.contacts);
-        const json& hid = r.Field(hj, hk, "id");
-        if (!hid.is_number_integer()) r.Fail(hk + ".id", "an integer", hid);
-        h.id = hid.get<int>();
-        const json& hseed = r.Field(hj, hk, "sample_seed");
-        if (!hseed.is_number_unsigned()) r.Fail(hk + ".sample_seed", "an unsigned integer", hseed);
-        h.sample_seed = hseed.get<std::uint64_t>();
-        h.grip = r.String(r.Field(hj, hk, "grip"), hk + ".grip");
-        h.roll = r.Number(r.Field(hj, hk, "roll_rad"), hk + ".roll_rad");
+        h.id = hs.id;
+        h.sample_seed = hs.sample_seed;
+        h.grip = std::move(hs.grip);
+        h.roll = hs.roll;
         if (hj.contains("epsilon_alone")) h.epsilon = r.Number(hj["epsilon_alone"], hk + ".epsilon_alone");
         if (hj.contains("approach_distance"))
           h.approach_distance = r.Number(hj["approach_distance"], hk + ".approach_distance");

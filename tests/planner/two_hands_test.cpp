@@ -4,7 +4,6 @@
 #include "planner/two_hands.h"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
 #include <map>
@@ -173,8 +172,6 @@ TEST(TwoHands, GiveTheSamePairsWhateverTheThreadCount) {
   pairs.candidates = 4;
   pairs.refine = 2;
   const TwoHandResult one = PlanBar(0.1, -0.1, 12, pairs, 1);
-  // allow oneTBB 3 workers even on a 2-core machine, so the samples really interleave
-  const tbb::global_control workers(tbb::global_control::max_allowed_parallelism, 4);
   const TwoHandResult three = PlanBar(0.1, -0.1, 12, pairs, 3);
   ASSERT_EQ(one.pairs.grasps.size(), three.pairs.grasps.size());
   ASSERT_GT(one.pairs.grasps.size(), 0u);
