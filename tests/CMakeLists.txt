@@ -52,7 +52,7 @@ graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_j
 graspsim_tests(planner/shake shake_tests graspsim::shake)
 graspsim_tests(planner/render render_tests graspsim::render)
 graspsim_tests(planner/scene scene_tests graspsim::scene)
-graspsim_tests(planner/app app_tests graspsim::app TBB::tbb)
+graspsim_tests(planner/app app_tests graspsim::app TBB::tbb nlohmann_json::nlohmann_json)
 graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json)
 foreach(target cli_tests cli_tests_slow)
   target_compile_definitions(${target} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
