@@ -32,14 +32,14 @@ hand:                              # the first hand: the right one, on the right
   size: {hand_length_mm: 189, hand_breadth_mm: 87}
 grip: Cylindrical Power Grip
 approach:
-  point: [260, 104.16, 153.45]   # corner of the right rim
+  point: [260, 100.004412, 148.228586]   # on the right rim's fillet
   direction: [0, -0.3, -1]    # down onto the rim, leaning inwards
 
 second_hand:                       # the left hand on the left rim (the gear stick's side)
   side: left                       # size and hand as the first unless given
   grip: Cylindrical Power Grip
   approach:
-    point: [260, -104.16, 153.45]
+    point: [260, -100.004412, 148.228586]
     direction: [0, 0.3, -1]
   candidates: 16                   # the 16 x 16 most promising pairs, then coordinate ascent
   refine: 4

@@ -246,6 +246,10 @@ PlannedScene PlanSceneTwoHands(const planner::SceneSpec& scene, const SceneMeshe
     throw InputError(scene.file, scene.second_hand->line,
                      "shake.enabled: the shake test holds the part with one hand; two-hand "
                      "grasps are not shaken yet (set shake.enabled: false)");
+  if (!scene.planner.grasps)
+    throw InputError(scene.file, scene.second_hand->line,
+                     "planner.grasps: a two-hand plan needs a number of samples per hand (a "
+                     "time budget alone is not enough; give planner.grasps or --grasps)");
   const planner::SceneSpec second_scene = SecondHandScene(scene);
   PlannedScene plan{scene, {}, SceneHand(scene), {}, std::nullopt};
   plan.request = ScenePlanRequest(scene, meshes, plan.hand);

@@ -52,7 +52,7 @@ TEST(TunnelConsoleTwoHandsScene, FindsForceClosurePairsWhereEachHandAloneHasNone
   fs::remove_all(dir);
 }
 
-TEST(TunnelConsoleTwoHandsScene, RefusesToShakeOrResumeTwoHandGraspsWithAMessage) {
+TEST(TunnelConsoleTwoHandsScene, RefusesToShakeResumeOrRunOnATimeBudgetWithAMessage) {
   planner::SceneSpec scene = planner::LoadScene(kScenes + "tunnel_console_two_hands.yaml");
   scene.shake.enabled = true;
   const SceneMeshes meshes = PrepareSceneMeshes(scene);
@@ -64,6 +64,17 @@ TEST(TunnelConsoleTwoHandsScene, RefusesToShakeOrResumeTwoHandGraspsWithAMessage
         << e.what();
   }
   scene.shake.enabled = false;
+  scene.planner.grasps.reset();
+  scene.planner.time_s = 10;
+  try {
+    PlanScene(scene, meshes);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(scene.file + ":", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("planner.grasps: a two-hand plan needs"), std::string::npos)
+        << e.what();
+  }
+  scene.planner.grasps = 10;
   const planner::PlanResult earlier;
   planner::PlanControl control;
   control.resume = &earlier;
