@@ -790,14 +790,19 @@ TEST(ShippedScenes, EveryShippedSceneLoads) {
 }
 
 TEST(ShippedScenes, TheirApproachPointsLieOnThePartSurface) {
-  for (const std::string name : {"cylinder", "cem_box", "tunnel_console"}) {
+  for (const std::string name : {"cylinder", "cem_box", "tunnel_console",
+                                  "tunnel_console_two_hands", "beam_two_hands"}) {
     SCOPED_TRACE(name);
     const SceneSpec s = LoadScene(kScenes + "/" + name + ".yaml");
     ASSERT_TRUE(s.approach.has_value());
-    ASSERT_EQ(s.approach->kind, ApproachSpec::Kind::kPoint);
-    // the meshes are stored in the scene's units; the point is in metres in the part frame
-    const double d = DistanceToMesh(s.approach->p_PA / s.part.mesh_scale, s.part.mesh);
-    EXPECT_LT(d * s.part.mesh_scale, 1e-4);
+    std::vector<ApproachSpec> approaches = {*s.approach};
+    if (s.second_hand) approaches.push_back(s.second_hand->approach);
+    for (const ApproachSpec& a : approaches) {
+      ASSERT_EQ(a.kind, ApproachSpec::Kind::kPoint);
+      // the meshes are stored in the scene's units; the point is in metres in the part frame
+      const double d = DistanceToMesh(a.p_PA / s.part.mesh_scale, s.part.mesh);
+      EXPECT_LT(d * s.part.mesh_scale, 1e-4);
+    }
   }
 }
 
