@@ -1,9 +1,11 @@
 // The shipped two-hand scene through the one library call every front end uses: the tunnel
 // console gripped on both side rims, where neither hand alone finds force closure.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "planner/app/app.h"
@@ -14,6 +16,9 @@ namespace graspsim::app {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 const std::string kScenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
 
@@ -52,39 +57,33 @@ TEST(TunnelConsoleTwoHandsScene, FindsForceClosurePairsWhereEachHandAloneHasNone
   fs::remove_all(dir);
 }
 
+// the message of the InputError f throws, or "no error"
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(TunnelConsoleTwoHandsScene, RefusesToShakeResumeOrRunOnATimeBudgetWithAMessage) {
   planner::SceneSpec scene = planner::LoadScene(kScenes + "tunnel_console_two_hands.yaml");
-  scene.shake.enabled = true;
   const SceneMeshes meshes = PrepareSceneMeshes(scene);
-  try {
-    PlanScene(scene, meshes);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("two-hand grasps are not shaken yet"), std::string::npos)
-        << e.what();
-  }
+  scene.shake.enabled = true;
+  EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes); }),
+              HasSubstr("two-hand grasps are not shaken yet"));
   scene.shake.enabled = false;
   scene.planner.grasps.reset();
   scene.planner.time_s = 10;
-  try {
-    PlanScene(scene, meshes);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(scene.file + ":", 0), 0u) << e.what();
-    EXPECT_NE(std::string(e.what()).find("planner.grasps: a two-hand plan needs"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes); }),
+              AllOf(StartsWith(scene.file + ":"), HasSubstr("planner.grasps: a two-hand plan needs")));
   scene.planner.grasps = 10;
   const planner::PlanResult earlier;
   planner::PlanControl control;
   control.resume = &earlier;
-  try {
-    PlanScene(scene, meshes, {}, control);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("two-hand plans cannot be resumed yet"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes, {}, control); }),
+              HasSubstr("two-hand plans cannot be resumed yet"));
 }
 
 }  // namespace
