@@ -180,8 +180,9 @@ constexpr double kProgressPeriodS = 0.25;  // the Python callback at most 4 time
 
 PlanOutcome Plan(const ScenePtr& scene, std::optional<int> grasps, std::optional<double> time_s,
                  std::optional<int> threads, std::optional<std::uint64_t> seed,
-                 const py::object& progress) {
+                 const py::object& progress, bool keep_rejected) {
   planner::SceneSpec spec = scene->spec();
+  if (keep_rejected) spec.planner.rejected_examples = -1;  // `plan --keep-rejected`
   // the CLI's overrides: a count or a budget replaces both of the scene's limits
   if (grasps || time_s) {
     spec.planner.grasps = grasps;
@@ -676,8 +677,12 @@ void Bind(py::module_& m) {
         "Raises ValueError 'file:line: key: expected ... (was ...)' for any problem.");
   m.def("plan", &Plan, py::arg("scene"), py::arg("grasps") = py::none(), py::arg("time") = py::none(),
         py::arg("threads") = py::none(), py::arg("seed") = py::none(), py::arg("progress") = py::none(),
+        py::arg("keep_rejected") = false,
         "Plans grasps for a scene as `graspsim plan` does (sample, approach, close, score, rank;\n"
         "shakes the best ones when the scene's shake section is enabled).\n\n"
+        "The result keeps every usable grasp and, of the rejected samples, a few examples per reason\n"
+        "(all are counted in summary['rejections']); keep_rejected=True keeps every sample, as\n"
+        "`graspsim plan --keep-rejected` does (for analyses over all samples).\n\n"
         "grasps: number of samples, or time: budget in seconds (either replaces the scene's limits);\n"
         "threads: worker threads (0 = all cores; the grasps do not depend on it); seed: plan seed;\n"
         "progress: callable(samples_done, seconds), called at most 4 times a second and once at the end.\n\n"

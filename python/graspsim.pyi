@@ -213,8 +213,12 @@ def plan(
     threads: Optional[int] = None,
     seed: Optional[int] = None,
     progress: Optional[Callable[[int, float], Any]] = None,
+    keep_rejected: bool = False,
 ) -> PlanResult:
-    """Plans grasps as `graspsim plan` does; Ctrl-C returns the samples done (interrupted=True)."""
+    """Plans grasps as `graspsim plan` does; Ctrl-C returns the samples done (interrupted=True).
+
+    Every usable grasp is kept; of the rejected samples a few examples per reason (all counted
+    in the summary), or every one with keep_rejected=True (`graspsim plan --keep-rejected`)."""
 
 def quality(
     contacts: Union[npt.ArrayLike, Sequence[Contact], Sequence[dict[str, Any]]],

@@ -15,9 +15,11 @@ namespace graspsim::sim {
 /// that the program-wide limit allows (the cores, or --threads).
 int WorkerCount(int threads);
 
-/// Runs work(0), ..., work(n-1) concurrently, n = WorkerCount(threads), each on a thread of its
-/// own. While they run, the calling thread runs `meanwhile` (when set; e.g. a progress loop that
-/// returns once the workers are done), then waits for them. The first exception a worker throws
+/// Runs work(0), ..., work(n-1), n = WorkerCount(threads), on up to n threads (on oneTBB as many
+/// as the program-wide limit leaves free, so make each worker a loop taking indices from a shared
+/// counter: fewer threads then only mean less parallelism). While they run, the calling thread
+/// runs `meanwhile` (when set; e.g. a progress loop that returns once the workers are done), then
+/// waits for them (on oneTBB it may run workers not yet started meanwhile). The first exception a worker throws
 /// is rethrown here once all have returned.
 void RunWorkers(int threads, const std::function<void(int worker)>& work,
                 const std::function<void()>& meanwhile = {});

@@ -11,7 +11,7 @@ import numpy as np
 import graspsim
 
 scene = graspsim.load_scene("scenes/cem_box.yaml")
-result = graspsim.plan(scene, threads=2)  # the scene's 300 samples, seed 7
+result = graspsim.plan(scene, threads=2, keep_rejected=True)  # all 300 samples, seed 7
 print(result.summary)
 
 eps, roll = result.epsilon, np.degrees(result.roll)
