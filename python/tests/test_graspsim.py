@@ -41,7 +41,9 @@ def by_id(result):
 
 def test_plan_gives_the_grasps_of_the_cli_grasps_json(planned, cli_plan):
     records = cli_plan["grasps"]
-    assert len(records) == GRASPS
+    # both keep every usable grasp and a few rejected examples per reason (compact results)
+    assert cli_plan["summary"]["samples"] == GRASPS
+    assert len(records) == len(planned.grasps)
     assert [g.id for g in planned.grasps] == [r["id"] for r in records]  # same ranking
     for g, r in zip(planned.grasps, records):
         assert g.sample_seed == r["sample_seed"]
@@ -62,6 +64,7 @@ def test_plan_gives_the_grasps_of_the_cli_grasps_json(planned, cli_plan):
     assert planned.summary.rejections == s["rejections"]
     assert planned.summary.usable > 0, "the comparison must include usable grasps"
     assert planned.summary.usable < GRASPS, "the comparison must include rejected grasps"
+    assert any(r["rejection"] for r in records), "the comparison must include rejected examples"
 
 
 def test_write_gives_the_cli_file_apart_from_the_thread_count(planned, cli_plan, tmp_path):
@@ -279,14 +282,15 @@ def test_ctrl_c_interrupts_a_plan_and_returns_the_samples_done(cylinder):
 
     presser = threading.Thread(target=press_ctrl_c)
     presser.start()
-    result = graspsim.plan(cylinder, grasps=5000, seed=3, threads=2, progress=progress)
+    result = graspsim.plan(cylinder, grasps=5000, seed=3, threads=2, progress=progress,
+                           keep_rejected=True)
     presser.join()
     assert result.interrupted
     n = result.summary.samples
     assert 0 < n < 5000
     assert sorted(result.ids) == list(range(n))  # a prefix of the samples, as a time budget gives
     # and the same grasps an uninterrupted plan of that many samples gives
-    full = graspsim.plan(cylinder, grasps=n, seed=3, threads=1)
+    full = graspsim.plan(cylinder, grasps=n, seed=3, threads=1, keep_rejected=True)
     assert not full.interrupted
     np.testing.assert_array_equal(result.ids, full.ids)
     np.testing.assert_array_equal(result.epsilon, full.epsilon)

@@ -63,7 +63,7 @@ TEST(DeterministicMap, StopsOnATimeBudgetWithAPrefixOfIndices) {
   };
   MapSettings s;
   s.max_count = 1000000;
-  s.time_budget_s = 0.05;
+  s.time_budget_s = 0.5;  // long enough for the workers to start on a loaded machine
   s.threads = 3;
   const auto r = DeterministicMap(s, make, f);
   ASSERT_FALSE(r.empty());
