@@ -9,6 +9,10 @@ add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
 target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # a precompiled header without its build time in it, so ccache can serve it (ccache manual)
+  target_compile_options(graspsim_test_pch PUBLIC -Xclang -fno-pch-timestamp)
+endif()
 
 # graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
 function(graspsim_tests folder name)
@@ -48,7 +52,7 @@ graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_j
 graspsim_tests(planner/shake shake_tests graspsim::shake)
 graspsim_tests(planner/render render_tests graspsim::render)
 graspsim_tests(planner/scene scene_tests graspsim::scene)
-graspsim_tests(planner/app app_tests graspsim::app TBB::tbb)
+graspsim_tests(planner/app app_tests graspsim::app TBB::tbb nlohmann_json::nlohmann_json)
 graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json)
 foreach(target cli_tests cli_tests_slow)
   target_compile_definitions(${target} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")

@@ -51,8 +51,14 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
                              std::vector<planner::GraspResult>& grasps, int top, int threads) {
   const planner::ShakePart part = SceneShakePart(scene, meshes, X_WP);
   std::vector<int> shaken;
-  for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i)
-    if (grasps[i].usable()) shaken.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
+    const planner::GraspResult& g = grasps[i];
+    if (!g.usable()) continue;
+    if (g.pair)
+      throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
+                       "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
+    shaken.push_back(static_cast<int>(i));
+  }
   // the test's mu is each grasp's own: one parallel batch per distinct mu
   std::map<double, std::vector<int>> by_mu;
   for (int i : shaken) by_mu[grasps[i].quality.mu].push_back(i);
