@@ -1,0 +1,212 @@
+// The hand's skin: closed and wound outward in every grip, enclosing every point of every link
+// shape, moving with the joints, keeping neighbouring fingers apart, and refusing bad input.
+#include "hand/hand_skin.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+#include "hand/kinematics.h"
+#include "sim/error.h"
+#include "sim/mesh_topology.h"
+#include "sim/shape_tessellation.h"
+
+namespace graspsim::hand {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+// Generalised winding number of a closed mesh about p (1 inside, 0 outside), by the solid
+// angles of its triangles (Van Oosterom and Strackee 1983).
+double WindingNumber(const sim::TriangleMesh& m, const Vector3d& p) {
+  double total = 0;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Vector3d a = m.vertices[t[0]] - p, b = m.vertices[t[1]] - p, c = m.vertices[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2 * std::atan2(num, den);
+  }
+  return total / (4 * std::numbers::pi);
+}
+
+double SignedVolume(const sim::TriangleMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles)
+    v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6;
+  return v;
+}
+
+// points on the surface of every link shape (tessellation vertices lie exactly on it) and the
+// shapes' centres, world frame
+std::vector<Vector3d> ShapeSurfacePoints(const HandModel& hand, const Isometry3d& X_WH,
+                                         const Eigen::VectorXd& q) {
+  std::vector<Vector3d> points;
+  for (const PlacedShape& s : ShapePoses(hand, LinkPoses(hand, X_WH, q))) {
+    const sim::ConvexShape& shape = hand.links()[s.link].shapes[s.shape].shape;
+    const sim::TriangleMesh surface = std::holds_alternative<sim::Capsule>(shape)
+                                          ? sim::TessellateCapsule(std::get<sim::Capsule>(shape), 8)
+                                          : sim::TessellateRss(std::get<sim::Rss>(shape), 8);
+    for (const Vector3d& v : surface.vertices) points.push_back(s.X_WS * v);
+    points.push_back(s.X_WS.translation());
+  }
+  return points;
+}
+
+Isometry3d SomePalmPose() {
+  Isometry3d X_WH = Isometry3d::Identity();
+  X_WH.linear() = Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  X_WH.translation() = Vector3d(0.3, -0.2, 0.5);
+  return X_WH;
+}
+
+TEST(HandSkin, IsClosedAndWoundOutwardInEveryGripOfBothHands) {
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    const HandModel hand = BuiltInHand("human", side);
+    for (const Grip& grip : hand.grips()) {
+      for (const Eigen::VectorXd& q : {grip.q_open, grip.q_closed}) {
+        const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
+        const sim::MeshTopology topology = sim::AnalyzeTopology(skin);
+        EXPECT_TRUE(topology.closed()) << grip.name << ": " << topology.boundary_edges
+                                       << " open, " << topology.non_manifold_edges
+                                       << " non-manifold, " << topology.orientation_conflicts
+                                       << " conflicting edges";
+        EXPECT_GT(SignedVolume(skin), 0) << grip.name;
+      }
+    }
+  }
+}
+
+TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
+  const HandModel hand = BuiltInHand("human");
+  for (const std::string grip_name : {"Cylindrical Power Grip", "Tip Pinch"}) {
+    const Grip& grip = hand.GetGrip(grip_name);
+    for (const Eigen::VectorXd& q : {grip.q_open, grip.q_closed}) {
+      const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
+      const std::vector<Vector3d> points = ShapeSurfacePoints(hand, SomePalmPose(), q);
+      ASSERT_GT(points.size(), 200u);
+      int outside = 0;
+      for (const Vector3d& p : points) outside += WindingNumber(skin, p) < 0.5;
+      EXPECT_EQ(outside, 0) << grip_name << ": of " << points.size() << " points";
+    }
+  }
+}
+
+TEST(HandSkin, LiesWithinTheBlendOfTheLinkShapes) {
+  // every skin vertex is at most the offset plus the largest smooth-min bulge (blend / 4) plus
+  // the meshing error outside the nearest shape, and never deep inside one
+  const HandModel hand = BuiltInHand("human");
+  const SkinParams params;
+  const Eigen::VectorXd q = hand.GetGrip("Spherical Grip").q_closed;
+  const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q, params);
+  const std::vector<PlacedShape> shapes = ShapePoses(hand, LinkPoses(hand, SomePalmPose(), q));
+  double lowest = 1e9, highest = -1e9;
+  for (const Vector3d& v : skin.vertices) {
+    double d = 1e9;
+    for (const PlacedShape& s : shapes)
+      d = std::min(d, ShapeSignedDistance(hand.links()[s.link].shapes[s.shape].shape, s.X_WS, v));
+    lowest = std::min(lowest, d);
+    highest = std::max(highest, d);
+  }
+  EXPECT_GT(lowest, -0.5 * params.cell_m);
+  EXPECT_LT(highest, params.offset_m + params.blend_m / 4 + 0.5 * params.cell_m);
+}
+
+TEST(HandSkin, FollowsTheJointAngles) {
+  const HandModel hand = BuiltInHand("human");
+  const Grip& grip = hand.GetGrip("Cylindrical Power Grip");
+  const int index_tip = hand.FindLink("index_distal");
+  ASSERT_GE(index_tip, 0);
+  // the index fingertip's centre in each configuration is inside that configuration's skin only
+  const auto tip_centre = [&](const Eigen::VectorXd& q) {
+    for (const PlacedShape& s : ShapePoses(hand, LinkPoses(hand, Isometry3d::Identity(), q)))
+      if (s.link == index_tip) return Vector3d(s.X_WS.translation());
+    return Vector3d(Vector3d::Zero());
+  };
+  const sim::TriangleMesh open = HandSkin(hand, Isometry3d::Identity(), grip.q_open);
+  const sim::TriangleMesh closed = HandSkin(hand, Isometry3d::Identity(), grip.q_closed);
+  const Vector3d open_tip = tip_centre(grip.q_open), closed_tip = tip_centre(grip.q_closed);
+  ASSERT_GT((open_tip - closed_tip).norm(), 0.03);
+  EXPECT_GT(WindingNumber(open, open_tip), 0.5);
+  EXPECT_LT(WindingNumber(open, closed_tip), 0.5);
+  EXPECT_GT(WindingNumber(closed, closed_tip), 0.5);
+  EXPECT_LT(WindingNumber(closed, open_tip), 0.5);
+  // and the whole skin moves with the palm pose: a rigid motion moves every vertex rigidly
+  const sim::TriangleMesh moved = HandSkin(hand, SomePalmPose(), grip.q_open);
+  const sim::TriangleMesh at_origin = HandSkin(hand, Isometry3d::Identity(), grip.q_open);
+  EXPECT_NEAR(SignedVolume(moved), SignedVolume(at_origin), 0.02 * SignedVolume(at_origin));
+}
+
+TEST(HandSkin, KeepsNeighbouringFingersApart) {
+  // fingers straight and together: the gap between index and middle stays open (no mitten)
+  const HandModel hand = BuiltInHand("human");
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dofs());
+  const sim::TriangleMesh skin = HandSkin(hand, Isometry3d::Identity(), q);
+  const std::vector<Isometry3d> X_WL = LinkPoses(hand, Isometry3d::Identity(), q);
+  const auto origin = [&](const std::string& name) {
+    const int l = hand.FindLink(name);
+    EXPECT_GE(l, 0) << name;
+    return Vector3d(X_WL[l].translation());
+  };
+  // halfway along the middle phalanges, between the index and middle fingers (about 2.5 mm
+  // outside either capsule)
+  const Vector3d index_mid = 0.5 * (origin("index_middle") + origin("index_distal"));
+  const Vector3d middle_mid = 0.5 * (origin("middle_middle") + origin("middle_distal"));
+  EXPECT_LT(WindingNumber(skin, 0.5 * (index_mid + middle_mid)), 0.5);
+}
+
+TEST(HandSkin, FillsTheCreaseOfABentJointWithARoundedBlend) {
+  // middle PIP bent 90 degrees: the proximal phalanx runs along y of its frame to the joint at
+  // y = 53.7 mm (radius 9), the middle phalanx along +z from there (radius 8.2). A point 1 mm
+  // outside both in the inner corner lies in the blend (smooth min 1 - 6/4 mm < offset) and
+  // outside a skin without blending.
+  const HandModel hand = BuiltInHand("human");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dofs());
+  const int pip = hand.FindDof("middle_pip_flex");
+  const int proximal = hand.FindLink("middle_proximal");
+  ASSERT_GE(pip, 0);
+  ASSERT_GE(proximal, 0);
+  q[pip] = std::numbers::pi / 2;
+  const Vector3d p_L(0, 0.0537 - 0.0092, 0.0100);
+  const Vector3d p_W = LinkPoses(hand, Isometry3d::Identity(), q)[proximal] * p_L;
+  SkinParams params;
+  params.cell_m = 0.00075;
+  EXPECT_GT(WindingNumber(HandSkin(hand, Isometry3d::Identity(), q, params), p_W), 0.5);
+  params.blend_m = 0;
+  EXPECT_LT(WindingNumber(HandSkin(hand, Isometry3d::Identity(), q, params), p_W), 0.5);
+}
+
+TEST(HandSkin, RefusesAWrongJointCountAndBadParameters) {
+  const HandModel hand = BuiltInHand("human");
+  EXPECT_THROW(HandSkin(hand, Isometry3d::Identity(), Eigen::VectorXd::Zero(3)), InputError);
+  SkinParams bad;
+  bad.cell_m = 0;
+  try {
+    HandSkin(hand, Isometry3d::Identity(), hand.grips()[0].q_open, bad);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cell > 0"), std::string::npos) << e.what();
+  }
+  bad = SkinParams{};
+  bad.cell_m = 1e-6;  // billions of samples
+  EXPECT_THROW(HandSkin(hand, Isometry3d::Identity(), hand.grips()[0].q_open, bad), InputError);
+}
+
+TEST(NearestLinks, NamesTheBoneUnderEachPoint) {
+  const HandModel hand = BuiltInHand("human");
+  const Eigen::VectorXd q = hand.GetGrip("Tip Pinch").q_closed;
+  const std::vector<Isometry3d> X_WL = LinkPoses(hand, Isometry3d::Identity(), q);
+  std::vector<Vector3d> points;
+  std::vector<int> expected;
+  for (const PlacedShape& s : ShapePoses(hand, X_WL)) {
+    points.push_back(s.X_WS.translation());
+    expected.push_back(s.link);
+  }
+  EXPECT_EQ(NearestLinks(hand, Isometry3d::Identity(), q, points), expected);
+}
+
+}  // namespace
+}  // namespace graspsim::hand
