@@ -269,7 +269,8 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
     shots.width = plan.scene.render.width;
     shots.height = plan.scene.render.height;
     shots.supersample = plan.scene.render.supersample;
-    shots.view = plan.scene.render.view;
+    shots.picture = GraspPictureOptionsOf(plan.scene);
+    shots.rejected = plan.scene.output.rejected;
     for (const std::string& p :
          planner::WriteGraspSnapshots(dir, plan.request, plan.hand, plan.result.grasps,
                                       plan.result.approach.d_W, shots))

@@ -19,6 +19,7 @@
 
 #include "hand/hand_model.h"
 #include "planner/plan.h"
+#include "planner/render/grasp_render.h"
 #include "planner/results.h"
 #include "planner/scene/scene.h"
 #include "planner/shake/shake.h"
@@ -187,9 +188,14 @@ std::optional<std::string> MeshScaleWarning(const MeshCheck& check, double hand_
 /// CLI's --strict makes each an error.
 std::vector<std::string> PlanWarnings(const planner::SceneSpec& scene, const SceneMeshes& meshes);
 
+/// How the scene's grasp pictures look (render.view, render.hand, render.grasp_view).
+planner::GraspPictureOptions GraspPictureOptionsOf(const planner::SceneSpec& scene);
+
 /// Draws one planned grasp of the scene as the plan's pictures do (planner::RenderGrasp: part,
-/// see-through obstacles, the hand at the grasp, contacts and friction cones). view, size and
-/// supersample as RenderScene. Throws InputError as ScenePlanRequest or for an unknown view.
+/// see-through obstacles, the hand at the grasp, contacts and friction cones, a rejected grasp
+/// labelled with its reason). view: empty = the scene's grasp pictures (render.grasp_view best:
+/// a view chosen for the grasp), a view name = that fixed view; size and supersample as
+/// RenderScene. Throws InputError as ScenePlanRequest or for an unknown view.
 sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                             const planner::GraspResult& grasp, const std::string& view = "",
                             int width = 0, int height = 0, int supersample = 0);

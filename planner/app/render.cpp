@@ -51,7 +51,9 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
       const planner::Planner planner(request, hand);
       const Eigen::Isometry3d X_WH = planner.StartPalmPose(0.0);
       const hand::Grip& grip = hand.GetGrip(scene.grip);
-      planner::AddHandToScene(framed, hand, grip.q_open, X_WH);
+      planner::HandStyle style;
+      style.look = scene.render.hand_skin ? planner::HandLook::kSkin : planner::HandLook::kLinks;
+      planner::DrawHand(framed, hand, grip.q_open, X_WH, style);
       framed.spheres.push_back({X_WH * grip.X_HG.translation(), 0.05 * hand.size().breadth_m, kGcpColour});
       out.hand = true;
     } else {
@@ -88,6 +90,14 @@ SceneImage RenderScene(const planner::SceneSpec& scene, const SceneMeshes& meshe
   return out;
 }
 
+planner::GraspPictureOptions GraspPictureOptionsOf(const planner::SceneSpec& scene) {
+  planner::GraspPictureOptions options;
+  options.hand = scene.render.hand_skin ? planner::HandLook::kSkin : planner::HandLook::kLinks;
+  options.choose_view = scene.render.best_grasp_view;
+  options.view = scene.render.view;
+  return options;
+}
+
 sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                             const planner::GraspResult& grasp, const std::string& view_name,
                             int width, int height, int supersample) {
@@ -96,14 +106,18 @@ sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& 
     height = scene.render.height;
   }
   if (supersample <= 0) supersample = scene.render.supersample;
-  const sim::View view = view_name.empty() ? scene.render.view : sim::ParseView(view_name);
+  planner::GraspPictureOptions options = GraspPictureOptionsOf(scene);
+  if (!view_name.empty()) {
+    options.view = sim::ParseView(view_name);
+    options.choose_view = false;
+  }
   const hand::HandModel hand = SceneHand(scene);
   const planner::PlanRequest request = ScenePlanRequest(scene, meshes, hand);
   // the approach as the planner resolved it for this request (the direction the pictures face)
   const planner::ApproachLine line =
       planner::ResolveApproach(request.approach, request.part_mesh_P, request.X_WP);
   sim::Renderer renderer(width, height, supersample);
-  return planner::RenderGrasp(renderer, request, hand, grasp, view, line.d_W);
+  return planner::RenderGrasp(renderer, request, hand, grasp, line.d_W, options);
 }
 
 }  // namespace graspsim::app

@@ -33,6 +33,9 @@ struct PlanOptions {
   std::optional<int> shake;
   bool strict = false;
   bool keep_rejected = false;
+  bool draw_rejected = false;
+  std::string hand_look;
+  std::string grasp_view;
   std::string resume;
 };
 
@@ -70,6 +73,13 @@ class ProgressBar {
 };
 
 // the command line's settings over the scene's
+// how the pictures look: --draw-rejected, --hand
+void ApplyPictureOptions(const PlanOptions& o, planner::SceneSpec& scene) {
+  if (o.draw_rejected) scene.output.rejected = true;
+  if (!o.hand_look.empty()) scene.render.hand_skin = o.hand_look == "skin";
+  if (!o.grasp_view.empty()) scene.render.best_grasp_view = o.grasp_view == "best";
+}
+
 void Override(const PlanOptions& o, planner::SceneSpec& scene) {
   if (!o.point.empty()) {
     if (!scene.approach) scene.approach = planner::ApproachSpec{};
@@ -93,6 +103,7 @@ void Override(const PlanOptions& o, planner::SceneSpec& scene) {
     scene.shake.enabled = *o.shake > 0;
     scene.shake.top = *o.shake;
   }
+  ApplyPictureOptions(o, scene);
 }
 
 void RunPlan(const PlanOptions& o) {
@@ -109,6 +120,7 @@ void RunPlan(const PlanOptions& o) {
     if (o.grasps) scene.planner.grasps = o.grasps;
     if (o.no_png) scene.output.png = false;
     if (o.top) scene.output.top = *o.top;
+    ApplyPictureOptions(o, scene);
     if (o.shake) {  // the shake after planning is not recorded: give the same --shake again
       scene.shake.enabled = *o.shake > 0;
       scene.shake.top = *o.shake;
@@ -197,6 +209,16 @@ void AddPlanCommand(CLI::App& app) {
       ->check(CLI::IsMember({"epsilon", "volume", "natural", "task"}));
   cmd->add_flag("-q,--quiet", options->quiet, "no progress bar");
   cmd->add_flag("--no-png", options->no_png, "write no pictures");
+  cmd->add_flag("--draw-rejected", options->draw_rejected,
+                "when no grasp is usable, picture the rejected ones, each labelled with its "
+                "reason (default: a picture of the part with the rejection counts)");
+  cmd->add_option("--hand", options->hand_look,
+                  "draw the hand as its skin or its collision links (default: render.hand)")
+      ->check(CLI::IsMember({"skin", "links"}));
+  cmd->add_option("--grasp-view", options->grasp_view,
+                  "best: a view per grasp showing its contacts; fixed: render.view (default: "
+                  "render.grasp_view)")
+      ->check(CLI::IsMember({"best", "fixed"}));
   cmd->add_flag("--strict", options->strict,
                 "a part implausible for the hand (under 1/20 or over 20 hand lengths, e.g. wrong "
                 "units) or an approach point far off the part is an error (exit 2), not a warning");

@@ -19,11 +19,13 @@ struct RenderOptions {
   std::string size;
   int supersample = 0;
   int threads = 0;
+  std::string hand_look;
 };
 
 void RunRender(const RenderOptions& options) {
   planner::SceneSpec scene = planner::LoadScene(options.scene);
   if (options.threads > 0) scene.planner.threads = options.threads;
+  if (!options.hand_look.empty()) scene.render.hand_skin = options.hand_look == "skin";
   int width = 0, height = 0;
   if (!options.size.empty()) std::tie(width, height) = ParseSize(options.size, "--size");
   namespace fs = std::filesystem;
@@ -68,6 +70,9 @@ void AddRenderCommand(CLI::App& app) {
       ->check(CLI::Range(1, 4));
   cmd->add_option("--threads", options->threads, "worker threads (default: the scene's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--hand", options->hand_look,
+                  "draw the hand as its skin or its collision links (default: render.hand)")
+      ->check(CLI::IsMember({"skin", "links"}));
   cmd->callback([options] { RunRender(*options); });
 }
 

@@ -439,7 +439,7 @@ ColorSpec ReadColor(const Context& ctx, const Value& v) {
 }
 
 RenderSpec ReadRender(const Context& ctx, const Value& v) {
-  const Section s(ctx, v, {"size", "view", "supersample", "camera"});
+  const Section s(ctx, v, {"size", "view", "supersample", "camera", "hand", "grasp_view"});
   RenderSpec r;
   if (auto x = s.Get("size")) {
     const std::string expected = "a list of 2 integers [width, height] in pixels, each in [16, 8192]";
@@ -458,6 +458,10 @@ RenderSpec ReadRender(const Context& ctx, const Value& v) {
   if (auto x = s.Get("supersample")) {
     r.supersample = static_cast<int>(Integer(ctx, *x, 1, 4, "an integer in [1, 4]"));
   }
+  if (auto x = s.Get("hand"))
+    r.hand_skin = Choice<bool>(ctx, *x, {{"skin", true}, {"links", false}});
+  if (auto x = s.Get("grasp_view"))
+    r.best_grasp_view = Choice<bool>(ctx, *x, {{"best", true}, {"fixed", false}});
   if (auto x = s.Get("camera")) {
     const Section c(ctx, *x, {"eye", "target", "up", "fov_deg"});
     sim::Camera cam;
@@ -482,7 +486,7 @@ RenderSpec ReadRender(const Context& ctx, const Value& v) {
 }
 
 OutputSpec ReadOutput(const Context& ctx, const Value& v) {
-  const Section s(ctx, v, {"dir", "top", "png", "csv"});
+  const Section s(ctx, v, {"dir", "top", "png", "csv", "rejected"});
   OutputSpec o;
   if (auto x = s.Get("dir")) {
     fs::path p(String(ctx, *x));
@@ -493,6 +497,7 @@ OutputSpec ReadOutput(const Context& ctx, const Value& v) {
   if (auto x = s.Get("top")) o.top = PositiveInt(ctx, *x);
   if (auto x = s.Get("png")) o.png = Bool(ctx, *x);
   if (auto x = s.Get("csv")) o.csv = Bool(ctx, *x);
+  if (auto x = s.Get("rejected")) o.rejected = Bool(ctx, *x);
   return o;
 }
 

@@ -128,6 +128,10 @@ struct RenderSpec {
   int supersample = 2;             ///< render this many times larger and downsample
   /// Explicit camera (world frame, m); overrides `view` when set.
   std::optional<sim::Camera> camera;
+  bool hand_skin = true;         ///< render.hand: skin (smooth, the default) or links (capsules)
+  /// render.grasp_view: best (a view per grasp that shows its contacts, framed on the hand)
+  /// or fixed (`view`, framing the whole part)
+  bool best_grasp_view = true;
 };
 
 struct OutputSpec {
@@ -135,6 +139,9 @@ struct OutputSpec {
   int top = 10;                    ///< grasps to render and list first
   bool png = true;
   bool csv = true;
+  /// output.rejected: without usable grasps, draw the rejected ones labelled with their reasons
+  /// (false: only a picture of the part saying what was rejected and why)
+  bool rejected = false;
 };
 
 /// A whole scene file as values. Only `part` is required; stages that need more (the planner

@@ -1,0 +1,22 @@
+# A large part: a 2 m bar of 40 x 40 mm section held 0.3 m from its middle with the
+# Cylindrical Power Grip from above (docs/images/hand/: the old pictures framed the whole bar
+# and the hand was a speck; the new ones frame the hand and the bar near it).
+name: long_bar
+units: m
+
+part:
+  mesh: meshes/long_bar.obj
+  pose:
+    position: [0, 0, 0.5]
+  mass_kg: 2.0
+
+grip: Cylindrical Power Grip
+approach:
+  point: [0.3, 0, 0.02]          # top face, 0.3 m from the middle (part frame)
+
+planner:
+  seed: 1
+  grasps: 100
+
+render:
+  view: iso
