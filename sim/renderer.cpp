@@ -83,6 +83,8 @@ struct Batch {
   std::vector<float> lines;  // outline segments, two points each
   float opacity = 1.0f;
   double depth = 0;  // distance of the batch centre from the eye, for back-to-front order
+  // markers (spheres, cones) show over kUnder meshes: see Renderer::Render
+  enum Kind { kPlain, kUnder, kMarker } kind = kPlain;
 
   int num_vertices() const { return static_cast<int>(positions.size() / 3); }
 };
@@ -155,7 +157,8 @@ std::vector<Vector3d> CornerNormals(const TriangleMesh& mesh, Shading shading) {
 // and non-manifold edges, creases sharper than the smooth-shading angle, and silhouettes (edges
 // between a triangle facing the eye and one facing away). Windings may be inconsistent: a
 // neighbour whose shared edge runs the same way is compared with its normal flipped.
-std::vector<float> OutlineSegments(const TriangleMesh& mesh, const Isometry3d& X_CM) {
+std::vector<float> OutlineSegments(const TriangleMesh& mesh, const Isometry3d& X_CM,
+                                   bool creases) {
   const int nt = mesh.num_triangles();
   const Vector3d e_M = X_CM.inverse().translation();
   std::vector<Vector3d> unit(nt);
@@ -198,7 +201,7 @@ std::vector<float> OutlineSegments(const TriangleMesh& mesh, const Isometry3d& X
       const Edge &x = edges[i], &y = edges[i + 1];
       const double sign = x.forward == y.forward ? -1.0 : 1.0;  // same direction: inconsistent
       const bool facing_y = sign > 0 ? facing[y.t] : !facing[y.t];
-      draw = sign * unit[x.t].dot(unit[y.t]) < kCreaseCos || facing[x.t] != facing_y;
+      draw = (creases && sign * unit[x.t].dot(unit[y.t]) < kCreaseCos) || facing[x.t] != facing_y;
     }
     if (draw) {
       for (int v : {edges[i].corner, edges[i].other}) {
@@ -321,12 +324,14 @@ std::vector<Batch> BuildBatches(const RenderScene& scene, const Isometry3d& X_CW
   std::vector<Batch> batches;
   const auto add = [&](const TriangleMesh& mesh, const Isometry3d& X_WM, Shading shading,
                        const Colour& colour, const std::vector<Colour>* vertex_colours,
-                       float opacity, bool outline) {
+                       float opacity, bool outline, Batch::Kind kind = Batch::kPlain,
+                       bool creases = true) {
     Batch batch;
     batch.opacity = opacity;
+    batch.kind = kind;
     const Isometry3d X_CM = X_CW * X_WM;
     AddMesh(batch, mesh, X_CM, shading, colour, vertex_colours);
-    if (outline) batch.lines = OutlineSegments(mesh, X_CM);
+    if (outline) batch.lines = OutlineSegments(mesh, X_CM, creases);
     if (!mesh.vertices.empty()) {
       const Aabb box = Bounds(mesh);
       batch.depth = (X_CM * box.center()).norm();
@@ -337,7 +342,9 @@ std::vector<Batch> BuildBatches(const RenderScene& scene, const Isometry3d& X_CW
     const RenderMesh& item = scene.meshes[i];
     CheckMesh(item, i);
     add(item.mesh, item.X_WM, item.shading, item.colour,
-        item.vertex_colours.empty() ? nullptr : &item.vertex_colours, item.opacity, item.outline);
+        item.vertex_colours.empty() ? nullptr : &item.vertex_colours, item.opacity, item.outline,
+        item.markers_over && item.opacity >= 1 ? Batch::kUnder : Batch::kPlain,
+        item.outline_creases);
   }
   for (const RenderCapsule& item : scene.capsules) {
     CheckOpacity(item.opacity, "render capsule");
@@ -352,13 +359,14 @@ std::vector<Batch> BuildBatches(const RenderScene& scene, const Isometry3d& X_CW
   for (const RenderSphere& item : scene.spheres) {
     Isometry3d X_WS = Isometry3d::Identity();
     X_WS.translation() = item.p_W;
-    add(TessellateSphere(item.radius), X_WS, Shading::kSmooth, item.colour, nullptr, 1.0f, false);
+    add(TessellateSphere(item.radius), X_WS, Shading::kSmooth, item.colour, nullptr, 1.0f, false,
+        Batch::kMarker);
   }
   for (const RenderCone& item : scene.cones) {
     CheckDirection(item.axis_W, "render cone axis");
     CheckOpacity(item.opacity, "render cone");
     add(TessellateCone(item.half_angle, item.height), AlongZ(item.p_W, item.axis_W),
-        Shading::kSmooth, item.colour, nullptr, item.opacity, false);
+        Shading::kSmooth, item.colour, nullptr, item.opacity, false, Batch::kMarker);
   }
   for (const RenderArrow& item : scene.arrows) {
     CheckDirection(item.direction_W, "render arrow direction");
@@ -626,7 +634,7 @@ Renderer::Renderer(int width, int height, int supersample) : impl_(std::make_uni
   impl_->width = width;
   impl_->height = height;
   impl_->supersample = supersample;
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (impl_->context == nullptr) {
     throw std::runtime_error("renderer: cannot create an OSMesa context");
   }
@@ -685,7 +693,8 @@ Image Renderer::Render(const RenderScene& scene, const Camera& camera) {
   glDisable(GL_DITHER);
   glClearColor(0, 0, 0, 1);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   // background gradient, top to bottom, behind everything
   glUseProgram(0);
@@ -720,13 +729,52 @@ Image Renderer::Render(const RenderScene& scene, const Camera& camera) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glDepthMask(GL_TRUE);
-  // surfaces sit slightly behind their outlines so the lines win the depth test
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 1.0f);
+  // markers show over kUnder meshes only when the scene has both; otherwise every batch is
+  // drawn alike (opaque, outlines, see-through)
+  bool under = false, markers = false;
   for (const Batch& batch : batches) {
-    if (batch.opacity >= 1) DrawBatch(batch);
+    under = under || batch.kind == Batch::kUnder;
+    markers = markers || batch.kind == Batch::kMarker;
   }
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  const bool over = under && markers;
+  const auto kinds = [over](std::vector<Batch::Kind> if_over) {
+    return [over, if_over = std::move(if_over)](const Batch& b) {
+      return !over || std::find(if_over.begin(), if_over.end(), b.kind) != if_over.end();
+    };
+  };
+  // surfaces sit slightly behind their outlines so the lines win the depth test
+  const auto draw_opaque = [&](const auto& which) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    for (const Batch& batch : batches)
+      if (batch.opacity >= 1 && which(batch)) DrawBatch(batch);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  };
+  const auto draw_see_through = [&](const auto& which) {
+    std::vector<Batch*> see_through;
+    for (Batch& batch : batches)
+      if (batch.opacity < 1 && which(batch)) see_through.push_back(&batch);
+    std::stable_sort(see_through.begin(), see_through.end(),
+                     [](const Batch* a, const Batch* b) { return a->depth > b->depth; });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (Batch* batch : see_through) {
+      SortBackToFront(*batch);
+      DrawBatch(*batch);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  };
+  draw_opaque(kinds({Batch::kPlain}));
+  if (over) {
+    // the pixels where an under mesh is in front get stencil 1
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    draw_opaque(kinds({Batch::kUnder}));
+    glDisable(GL_STENCIL_TEST);
+  }
   // outlines of opaque items: about one output pixel wide, dark grey
   glUseProgram(0);
   glDisableClientState(GL_NORMAL_ARRAY);
@@ -743,18 +791,40 @@ Image Renderer::Render(const RenderScene& scene, const Camera& camera) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glUseProgram(impl_->program);
-  std::vector<Batch*> see_through;
-  for (Batch& batch : batches) {
-    if (batch.opacity < 1) see_through.push_back(&batch);
-  }
-  std::stable_sort(see_through.begin(), see_through.end(),
-                   [](const Batch* a, const Batch* b) { return a->depth > b->depth; });
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  for (Batch* batch : see_through) {
-    SortBackToFront(*batch);
-    DrawBatch(*batch);
+  draw_see_through(kinds({Batch::kPlain, Batch::kUnder}));
+  if (over) {
+    // under the under meshes, the depth of the other opaque meshes alone: far, then theirs
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthFunc(GL_ALWAYS);
+    glUseProgram(0);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDepthRange(1.0, 1.0);
+    glBegin(GL_TRIANGLE_STRIP);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(-1, 1);
+    glVertex2f(1, 1);
+    glEnd();
+    glDepthRange(0.0, 1.0);
+    glLoadMatrixd(P.data());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glUseProgram(impl_->program);
+    glDepthFunc(GL_LESS);
+    draw_opaque([](const Batch& b) { return b.kind == Batch::kPlain; });
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+    // the markers, hidden only by the other meshes
+    draw_opaque(kinds({Batch::kMarker}));
+    draw_see_through(kinds({Batch::kMarker}));
   }
   glDepthMask(GL_TRUE);
   glDisableClientState(GL_VERTEX_ARRAY);

@@ -32,6 +32,12 @@ struct RenderMesh {
   Shading shading = Shading::kSmooth;
   float opacity = 1.0f;  ///< in (0, 1]; below 1 drawn see-through after all opaque items
   bool outline = true;   ///< dark lines on silhouettes, creases and open edges (opaque only)
+  /// With outline: creases too (false for a smooth surface meshed from a field, whose sharp
+  /// seams and thin triangles would draw ragged lines); silhouettes and open edges always.
+  bool outline_creases = true;
+  /// Spheres and cones (contacts, friction cones) show over this opaque mesh (a hand's skin)
+  /// wherever no other mesh hides them: they are drawn after it against the other meshes' depth.
+  bool markers_over = false;
 };
 
 /// Default colour of hand links.

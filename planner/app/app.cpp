@@ -1,4 +1,5 @@
 #include "planner/app/app.h"
+#include "planner/app/pictures.h"
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>

@@ -19,7 +19,6 @@
 
 #include "hand/hand_model.h"
 #include "planner/plan.h"
-#include "planner/render/grasp_render.h"
 #include "planner/results.h"
 #include "planner/scene/scene.h"
 #include "planner/shake/shake.h"
@@ -187,9 +186,6 @@ std::optional<std::string> MeshScaleWarning(const MeshCheck& check, double hand_
 /// half a hand length off the part (planner::ApproachPointWarning). Call before PlanScene; the
 /// CLI's --strict makes each an error.
 std::vector<std::string> PlanWarnings(const planner::SceneSpec& scene, const SceneMeshes& meshes);
-
-/// How the scene's grasp pictures look (render.view, render.hand, render.grasp_view).
-planner::GraspPictureOptions GraspPictureOptionsOf(const planner::SceneSpec& scene);
 
 /// Draws one planned grasp of the scene as the plan's pictures do (planner::RenderGrasp: part,
 /// see-through obstacles, the hand at the grasp, contacts and friction cones, a rejected grasp

@@ -1,6 +1,7 @@
 // graspsim render: the scene as the planner sees it before it starts (part, see-through
 // obstacles, the approach arrow at the snapped point, the open hand where its approach starts).
 #include "planner/app/app.h"
+#include "planner/app/pictures.h"
 #include "planner/render/grasp_render.h"
 #include "planner/render/hand_render.h"
 #include "sim/error.h"

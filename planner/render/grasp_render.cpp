@@ -151,8 +151,6 @@ sim::RenderScene HandAndPart(const PlanRequest& request, const hand::HandModel& 
     style.colour = kRejectedHand;
     style.opacity = kRejectedOpacity;
   }
-  for (const Contact& c : grasp.contacts) style.windows_W.push_back(c.p_W);
-  style.window_radius_m = 0.12 * hand.size().breadth_m;
   sim::RenderScene hand_only;
   const sim::TriangleMesh skin = DrawHand(hand_only, hand, grasp.joints, grasp.X_WH(), style);
   if (hand_points_W != nullptr)
@@ -225,10 +223,14 @@ GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& han
     GraspView view;
     view.direction_W = d;
     std::vector<Vector3d> seen;
+    double facing = 0;  // mean cosine between the seen contacts' outward normals and the eye
     for (const Contact& c : grasp.contacts) {
       const double length = reach + (c.p_W - 0.5 * (lo + hi)).norm();
-      if (Visible(c, e, placed, occluders, length)) seen.push_back(c.p_W);
+      if (!Visible(c, e, placed, occluders, length)) continue;
+      seen.push_back(c.p_W);
+      facing += -c.n_W.normalized().dot(e);
     }
+    if (!seen.empty()) facing /= double(seen.size());
     view.visible_contacts = static_cast<int>(seen.size());
     if (!seen.empty()) {
       Vector3d centre = Vector3d::Zero();
@@ -245,9 +247,9 @@ GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& han
     int links_seen = 0;
     for (const Vector3d& p : hand_points)
       links_seen += !RayCast(occluders, Isometry3d::Identity(), p, e).has_value();
-    const double score = view.visible_contacts + 0.5 * std::min(view.spread / breadth, 1.0) +
-                         0.3 * links_seen / std::max<double>(1, hand_points.size()) +
-                         (e.z() < -0.1 ? -0.45 : 0.0) + 0.1 * e.dot(-preferred_W.normalized());
+    const double score = view.visible_contacts + 0.4 * std::min(view.spread / breadth, 1.0) +
+                         0.2 * facing + 0.2 * links_seen / std::max<double>(1, hand_points.size()) +
+                         (e.z() < -0.1 ? -0.45 : 0.1 * e.z()) + 0.05 * e.dot(-preferred_W.normalized());
     if (first || score > best_score + 1e-12) {
       best = view;
       best_score = score;
@@ -276,16 +278,20 @@ std::vector<Vector3d> GraspFramingPoints(const PlanRequest& request,
   // the part's vertices in the grown box; the box clipped to the part where it goes on
   Vector3d part_lo = Vector3d::Constant(1e300), part_hi = -part_lo;
   bool beyond = false;
+  int inside = 0;
   for (const Vector3d& v : request.part_mesh_P.vertices) {
     const Vector3d p = request.X_WP * v;
     part_lo = part_lo.cwiseMin(p);
     part_hi = part_hi.cwiseMax(p);
-    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) {
       points.push_back(p);
-    else
+      ++inside;
+    } else {
       beyond = true;
+    }
   }
-  if (beyond) {
+  // a coarse part (a few large triangles) has no vertices near the hand to frame
+  if (beyond && inside < 8) {
     const Vector3d clo = part_lo.cwiseMax(lo), chi = part_hi.cwiseMin(hi);
     if ((clo.array() <= chi.array()).all()) {
       for (int k = 0; k < 8; ++k)
@@ -335,7 +341,7 @@ sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
   sim::Camera camera;
   if (options.choose_view) {
     const GraspView view = ChooseGraspView(request, hand, grasp, fixed);
-    camera = sim::FramePoints(GraspFramingPoints(request, hand_W, grasp, 0.3 * hand.size().length_m),
+    camera = sim::FramePoints(GraspFramingPoints(request, hand_W, grasp, 0.15 * hand.size().length_m),
                               view.direction_W, renderer.aspect(), 30.0, 0.06);
   } else {
     camera = sim::FrameScene(scene, options.view, renderer.aspect(), approach_W);

@@ -27,8 +27,9 @@ struct GraspPictureOptions {
 };
 
 /// The scene of one grasp: part at its pose, obstacles see-through, the hand in the grasp's
-/// pose and joint angles (its skin see-through near the contacts), a sphere at each contact and
-/// its friction cone (half angle atan mu). A rejected grasp's hand is drawn in a see-through red.
+/// pose and joint angles, a sphere at each contact and its friction cone (half angle atan mu),
+/// both shown over the skin (only the part and obstacles hide them). A rejected grasp's hand
+/// is drawn in a see-through red.
 sim::RenderScene GraspScene(const PlanRequest& request, const hand::HandModel& hand,
                             const GraspResult& grasp, HandLook look = HandLook::kSkin);
 
@@ -48,15 +49,16 @@ bool ContactVisible(const Contact& c, const Eigen::Vector3d& view_dir_W,
 
 /// The view of a grasp that sees the most of its contacts (ContactVisible, the part's triangles
 /// near the hand as occluders), then spreads them the widest across the image, with a little
-/// weight for seeing the hand's links past the part, for eyes above the horizon and for
-/// `preferred_W` (a view direction: ties go to it). Candidates: preferred_W, then eyes at 12
+/// weight for facing them squarely, for seeing the hand's links past the part, for eyes above
+/// the horizon and for `preferred_W` (a view direction: ties go to it). Candidates: preferred_W, then eyes at 12
 /// azimuths and elevations -30, 0, 25, 50 and 75 degrees, then straight down; deterministic.
 GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& hand,
                           const GraspResult& grasp, const Eigen::Vector3d& preferred_W);
 
 /// Points a chosen-view picture frames: the hand's points, the contacts, and the part inside the
-/// hand's bounds grown by `radius` (m): its vertices there and, where the part goes on beyond,
-/// the corners of the clipped box, so a 2 m part does not make the hand a speck.
+/// hand's bounds grown by `radius` (m): its vertices there and, when fewer than 8 are there and
+/// the part goes on beyond, the corners of its bounds clipped to that box, so a 2 m part does
+/// not make the hand a speck.
 std::vector<Eigen::Vector3d> GraspFramingPoints(const PlanRequest& request,
                                                 const std::vector<Eigen::Vector3d>& hand_W,
                                                 const GraspResult& grasp, double radius);

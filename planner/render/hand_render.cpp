@@ -117,36 +117,13 @@ sim::TriangleMesh DrawHand(sim::RenderScene& scene, const hand::HandModel& hand,
   std::vector<sim::Colour> colours =
       style.colour ? std::vector<sim::Colour>(skin.vertices.size(), *style.colour)
                    : SkinColours(hand, X_WH, q, skin);
-  // triangles near a window point go to a see-through mesh of their own
-  std::vector<bool> window(skin.triangles.size(), false);
-  const double r2 = style.window_radius_m * style.window_radius_m;
-  for (std::size_t t = 0; t < skin.triangles.size() && !style.windows_W.empty(); ++t) {
-    const Eigen::Vector3i& f = skin.triangles[t];
-    const Vector3d c = (skin.vertices[f[0]] + skin.vertices[f[1]] + skin.vertices[f[2]]) / 3;
-    for (const Vector3d& p : style.windows_W) window[t] = window[t] || (c - p).squaredNorm() < r2;
-  }
-  for (const bool see_through : {false, true}) {
-    sim::RenderMesh part;
-    std::vector<int> index(skin.vertices.size(), -1);
-    for (std::size_t t = 0; t < skin.triangles.size(); ++t) {
-      if (window[t] != see_through) continue;
-      Eigen::Vector3i f = skin.triangles[t];
-      for (int k = 0; k < 3; ++k) {
-        int& i = index[f[k]];
-        if (i < 0) {
-          i = part.mesh.num_vertices();
-          part.mesh.vertices.push_back(skin.vertices[f[k]]);
-          part.vertex_colours.push_back(colours[f[k]]);
-        }
-        f[k] = i;
-      }
-      part.mesh.triangles.push_back(f);
-    }
-    if (part.mesh.empty()) continue;
-    part.opacity = see_through ? std::min(style.opacity, style.window_opacity) : style.opacity;
-    part.outline = !see_through;
-    scene.meshes.push_back(std::move(part));
-  }
+  sim::RenderMesh item;
+  item.mesh = skin;
+  item.vertex_colours = std::move(colours);
+  item.opacity = style.opacity;
+  item.markers_over = style.markers_over;
+  item.outline_creases = false;
+  scene.meshes.push_back(std::move(item));
   return skin;
 }
 

@@ -37,11 +37,9 @@ struct HandStyle {
   HandLook look = HandLook::kSkin;
   float opacity = 1.0f;                ///< in (0, 1]
   std::optional<sim::Colour> colour;   ///< one colour instead of skin tones (links: kSkinColour)
-  /// Skin only: triangles within window_radius_m of one of these world points are drawn
-  /// see-through (window_opacity), so that contacts and friction cones under the fingers show.
-  std::vector<Eigen::Vector3d> windows_W;
-  double window_radius_m = 0.012;
-  float window_opacity = 0.3f;
+  /// Skin only: contact spheres and friction cones show over the skin (hidden only by the
+  /// part and other meshes), so that contacts under the fingers stay visible.
+  bool markers_over = true;
   hand::SkinParams skin;
 };
 

@@ -236,6 +236,44 @@ TEST(Renderer, NearerOpaqueItemsHideFartherOnes) {
   EXPECT_GT(side.b, 150);
 }
 
+TEST(Renderer, MarkersShowOverAMeshThatLetsThemButNotOverOthers) {
+  // a red sphere inside a blue slab (a contact under a finger's skin), and a second one under
+  // a grey plate drawn plainly (the part hiding a contact on its far side)
+  RenderScene scene = PlainScene({1, 1, 1});
+  RenderMesh skin;
+  skin.mesh = Box({0.3, 0.3, 0.3});
+  skin.X_WM.translation() = Vector3d(-0.5, 0, 0);
+  skin.colour = {0.1f, 0.2f, 0.9f};
+  scene.meshes.push_back(skin);
+  RenderMesh plate;
+  plate.mesh = Box({0.3, 0.3, 0.05});
+  plate.X_WM.translation() = Vector3d(0.5, 0, 0.4);
+  plate.colour = {0.5f, 0.5f, 0.5f};
+  plate.markers_over = true;  // a plate that lets markers over it, itself behind a plain one
+  scene.meshes.push_back(plate);
+  RenderMesh lid = plate;
+  lid.X_WM.translation() = Vector3d(0.5, 0, 0.6);
+  lid.markers_over = false;
+  scene.meshes.push_back(lid);
+  scene.spheres.push_back({Vector3d(-0.5, 0, 0), 0.1, Colour(0.9f, 0.1f, 0.1f)});
+  scene.spheres.push_back({Vector3d(0.5, 0, 0.2), 0.1, Colour(0.9f, 0.1f, 0.1f)});
+  Renderer renderer(96, 96, 1);
+  Camera camera = FromAbove(6);
+  const auto red = [](Rgb8 p) { return p.r > 150 && p.b < 100; };
+  const auto pixel = [&](const Image& image, const Vector3d& p_W) {
+    // straight down from above: x to the right, y up, 30 degree field of view
+    const double half = (camera.eye.z() - p_W.z()) * std::tan(15 * kPi / 180);
+    return image.at(static_cast<int>(48 + 48 * p_W.x() / half), static_cast<int>(48 - 48 * p_W.y() / half));
+  };
+  Image plain = renderer.Render(scene, camera);
+  EXPECT_FALSE(red(pixel(plain, Vector3d(-0.5, 0, 0.3))));  // hidden inside the slab
+  scene.meshes[0].markers_over = true;
+  const Image over = renderer.Render(scene, camera);
+  EXPECT_TRUE(red(pixel(over, Vector3d(-0.5, 0, 0.3))));    // shows over it
+  EXPECT_FALSE(red(pixel(over, Vector3d(0.5, 0, 0.65))));   // the plain lid still hides one
+  EXPECT_EQ(pixel(over, Vector3d(-0.5, 0.25, 0.3)), pixel(plain, Vector3d(-0.5, 0.25, 0.3)));
+}
+
 TEST(Renderer, SeeThroughItemsBlendWithWhatIsBehind) {
   RenderScene scene = PlainScene({1, 1, 1});
   RenderMesh glass;

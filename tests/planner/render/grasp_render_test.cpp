@@ -67,16 +67,21 @@ TEST(ChooseGraspView, SeesMoreContactsThanTheFixedIsoViewOnAGraspBuiltForIt) {
   EXPECT_EQ(ChooseGraspView(request, hand, g, iso).direction_W, chosen.direction_W);
 }
 
-TEST(ChooseGraspView, KeepsThePreferredViewWhenItSeesEveryContact) {
+TEST(ChooseGraspView, LooksFromBelowOnlyWhenThatIsWhereTheContactsShow) {
   const hand::HandModel hand = hand::BuiltInHand("human");
   const PlanRequest request = BoxRequest(0.05);
-  // one contact on the top face, seen from any eye above the horizon
-  const GraspResult g =
-      GraspWithHandAway(hand, {{Vector3d(0, 0, 0.05), -Vector3d::UnitZ(), "a"}});
   const Vector3d iso = sim::ViewDirection(sim::View::kIso, -Vector3d::UnitZ());
-  const GraspView chosen = ChooseGraspView(request, hand, g, iso);
-  EXPECT_EQ(chosen.visible_contacts, 1);
-  EXPECT_LT((chosen.direction_W - iso).norm(), 1e-12);
+  // a contact on the top face: seen from above
+  const GraspResult top = GraspWithHandAway(hand, {{Vector3d(0, 0, 0.05), -Vector3d::UnitZ(), "a"}});
+  const GraspView from_above = ChooseGraspView(request, hand, top, iso);
+  EXPECT_EQ(from_above.visible_contacts, 1);
+  EXPECT_GT(-from_above.direction_W.z(), 0.1);  // the eye is above the horizon
+  // a contact on the bottom face: the one view that sees it is from below
+  const GraspResult bottom =
+      GraspWithHandAway(hand, {{Vector3d(0, 0, -0.05), Vector3d::UnitZ(), "a"}});
+  const GraspView from_below = ChooseGraspView(request, hand, bottom, iso);
+  EXPECT_EQ(from_below.visible_contacts, 1);
+  EXPECT_LT(-from_below.direction_W.z(), 0);
 }
 
 TEST(ContactVisible, IsFalseWhenTheHandLiesBetweenTheContactAndTheEye) {
