@@ -1,4 +1,4 @@
-# A large part: a 2 m bar of 40 x 40 mm section held 0.3 m from its middle with the
+# A large part: a 2 m round bar 35 mm across held 0.3 m from its middle with the
 # Cylindrical Power Grip from above (docs/images/hand/: the old pictures framed the whole bar
 # and the hand was a speck; the new ones frame the hand and the bar near it).
 name: long_bar
@@ -12,11 +12,12 @@ part:
 
 grip: Cylindrical Power Grip
 approach:
-  point: [0.3, 0, 0.02]          # top face, 0.3 m from the middle (part frame)
+  point: [0.3, 0, 0.0175]        # top of the bar, 0.3 m from the middle (part frame)
 
 planner:
   seed: 1
   grasps: 100
+  rank_by: natural               # the most human-like grasp first
 
 render:
   view: iso

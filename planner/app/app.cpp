@@ -272,6 +272,7 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
     shots.supersample = plan.scene.render.supersample;
     shots.picture = GraspPictureOptionsOf(plan.scene);
     shots.rejected = plan.scene.output.rejected;
+    shots.rejections = plan.result.summary.rejections;
     for (const std::string& p :
          planner::WriteGraspSnapshots(dir, plan.request, plan.hand, plan.result.grasps,
                                       plan.result.approach.d_W, shots))

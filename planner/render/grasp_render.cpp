@@ -134,17 +134,23 @@ std::vector<Vector3d> CandidateViews(const Vector3d& preferred_W) {
   return views;
 }
 
-// the part, the hand and the contacts of a grasp; the skin mesh (empty for links) and the
-// hand's framing points go to the out parameters
-sim::RenderScene HandAndPart(const PlanRequest& request, const hand::HandModel& hand,
-                             const GraspResult& grasp, HandLook look,
-                             std::vector<Vector3d>* hand_points_W) {
+// the part at its pose, alone
+sim::RenderScene PartOnly(const PlanRequest& request) {
   sim::RenderScene scene;
   sim::RenderMesh part;
   part.mesh = request.part_mesh_P;
   part.X_WM = request.X_WP;
   part.colour = kPartColour;
   scene.meshes.push_back(std::move(part));
+  return scene;
+}
+
+// the part, the hand and the contacts of a grasp; the skin mesh (empty for links) and the
+// hand's framing points go to the out parameters
+sim::RenderScene HandAndPart(const PlanRequest& request, const hand::HandModel& hand,
+                             const GraspResult& grasp, HandLook look,
+                             std::vector<Vector3d>* hand_points_W) {
+  sim::RenderScene scene = PartOnly(request);
   HandStyle style;
   style.look = look;
   if (!grasp.usable()) {
@@ -355,16 +361,19 @@ sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
 namespace {
 
 // "no usable grasp" and the rejection counts (reasons cut at ':'), most frequent first
-std::string RejectionSummary(const std::vector<GraspResult>& ranked) {
-  std::map<std::string, int> counts;
-  for (const GraspResult& g : ranked) {
-    if (g.usable()) continue;
-    counts[g.rejection.substr(0, g.rejection.find(':'))]++;
-  }
+std::string RejectionSummary(const std::vector<GraspResult>& ranked,
+                             std::map<std::string, int> counts) {
+  if (counts.empty())
+    for (const GraspResult& g : ranked)
+      if (!g.usable()) counts[g.rejection.substr(0, g.rejection.find(':'))]++;
   std::vector<std::pair<int, std::string>> order;
-  for (const auto& [reason, n] : counts) order.emplace_back(-n, reason);
+  int total = 0;
+  for (const auto& [reason, n] : counts) {
+    order.emplace_back(-n, reason);
+    total += n;
+  }
   std::sort(order.begin(), order.end());
-  std::string text = "no usable grasp among " + std::to_string(ranked.size()) + " samples";
+  std::string text = "no usable grasp: " + std::to_string(total) + " samples rejected";
   for (const auto& [n, reason] : order) text += "\n" + std::to_string(-n) + " x " + reason;
   return text;
 }
@@ -372,17 +381,12 @@ std::string RejectionSummary(const std::vector<GraspResult>& ranked) {
 // the part and the obstacles, no hand, with the rejection counts written on it
 sim::Image NothingUsable(sim::Renderer& renderer, const PlanRequest& request,
                          const std::vector<GraspResult>& ranked, const Vector3d& approach_W,
-                         sim::View view) {
-  sim::RenderScene scene;
-  sim::RenderMesh part;
-  part.mesh = request.part_mesh_P;
-  part.X_WM = request.X_WP;
-  part.colour = kPartColour;
-  scene.meshes.push_back(std::move(part));
+                         sim::View view, const std::map<std::string, int>& rejections) {
+  sim::RenderScene scene = PartOnly(request);
   const sim::Camera camera = sim::FrameScene(scene, view, renderer.aspect(), approach_W);
   AddObstacles(scene, request);
   sim::Image image = renderer.Render(scene, camera);
-  Banner(image, RejectionSummary(ranked), {60, 60, 66});
+  Banner(image, RejectionSummary(ranked, rejections), {60, 60, 66});
   return image;
 }
 
@@ -401,7 +405,8 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
   std::vector<int> shown = GroupLeaders(ranked, settings.top);
   if (shown.empty() && !settings.rejected) {
     const std::string path = (std::filesystem::path(dir) / "contact_sheet.png").string();
-    sim::WritePng(NothingUsable(renderer, request, ranked, approach_W, settings.picture.view), path);
+    sim::WritePng(NothingUsable(renderer, request, ranked, approach_W, settings.picture.view,
+                               settings.rejections), path);
     written.push_back(path);
     return written;
   }

@@ -3,6 +3,7 @@
 // the contact points and their friction cones, from a view chosen per grasp so that the contacts
 // show; snapshots of the best grasps and a contact sheet of them.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,9 @@ struct SnapshotSettings {
   /// Without usable grasps: false draws no hand, only the part with what was rejected and why;
   /// true draws the first `top` rejected grasps, each labelled with its reason.
   bool rejected = false;
+  /// The plan's rejected samples per reason (PlanSummary::rejections) for that picture; empty:
+  /// counted from the ranked list (which may keep only a few examples per reason).
+  std::map<std::string, int> rejections;
 };
 
 /// Writes grasp_<k>_id<id>.png for the best grasp of each of the first `top` groups of the
