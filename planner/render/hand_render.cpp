@@ -194,6 +194,7 @@ sim::RenderScene GripScene(const hand::HandModel& hand, const hand::Grip& grip, 
   scene.background_bottom = {0.86f, 0.88f, 0.91f};
   HandStyle style;
   style.look = look;
+  style.markers_over = false;  // the GCP marker inside a closed hand stays hidden
   DrawHand(scene, hand, state == GripState::kClosed ? grip.q_closed : grip.q_open, X_WP, style);
   AddGcpToScene(scene, hand::GcpPose(grip, X_WP), 0.12 * hand.size().breadth_m);
   return scene;

@@ -58,6 +58,49 @@ TEST(AddHandToScene, AddsOneCapsuleOrRssPerLinkShapeInTheGivenColour) {
                InputError);
 }
 
+TEST(DrawHand, AddsTheSkinAsOneMeshOrTheLinksAsShapes) {
+  const hand::HandModel hand = hand::BuiltInHand("human");
+  const Eigen::VectorXd q = hand.grips()[0].q_closed;
+  sim::RenderScene skin_scene;
+  const sim::TriangleMesh skin = DrawHand(skin_scene, hand, q, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(skin_scene.meshes.size(), 1u);
+  EXPECT_TRUE(skin_scene.capsules.empty());
+  EXPECT_EQ(skin_scene.meshes[0].mesh.num_triangles(), skin.num_triangles());
+  EXPECT_EQ(skin_scene.meshes[0].vertex_colours.size(), skin.vertices.size());
+  EXPECT_TRUE(skin_scene.meshes[0].markers_over);  // contacts show over the skin
+  HandStyle links;
+  links.look = HandLook::kLinks;
+  sim::RenderScene link_scene;
+  EXPECT_TRUE(DrawHand(link_scene, hand, q, Eigen::Isometry3d::Identity(), links).empty());
+  EXPECT_EQ(static_cast<int>(link_scene.capsules.size() + link_scene.rsses.size()), TotalShapes(hand));
+  EXPECT_EQ(ParseHandLook("links"), HandLook::kLinks);
+  EXPECT_THROW(ParseHandLook("mitten"), InputError);
+}
+
+TEST(SkinColours, PutANailOnTheBackOfAFingertipAndLightenThePalmSide) {
+  const hand::HandModel hand = hand::BuiltInHand("human");
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(hand.num_dofs());
+  const Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+  const sim::TriangleMesh skin = hand::HandSkin(hand, X_WH, q);
+  const std::vector<sim::Colour> colours = SkinColours(hand, X_WH, q, skin);
+  const auto X_WL = hand::LinkPoses(hand, X_WH, q);
+  const auto colour_near = [&](const std::string& link, const Vector3d& p_L) {
+    const Vector3d p_W = X_WL[hand.FindLink(link)] * p_L;
+    std::size_t best = 0;
+    for (std::size_t v = 1; v < skin.vertices.size(); ++v)
+      if ((skin.vertices[v] - p_W).norm() < (skin.vertices[best] - p_W).norm()) best = v;
+    return colours[best];
+  };
+  // index fingertip: capsule along y from 2 to 15.8 mm at z = 0.5 mm, radius 7.2 mm (z palmar)
+  const sim::Colour nail = colour_near("index_distal", Vector3d(0, 0.012, 0.0005 - 0.0076));
+  const sim::Colour pad = colour_near("index_distal", Vector3d(0, 0.012, 0.0005 + 0.0076));
+  EXPECT_GT(nail.z(), pad.z() + 0.05f);  // nails are pale pink, the pad is skin
+  // middle proximal phalanx (radius 9 mm): the palm side lighter than the back in every channel
+  const sim::Colour back = colour_near("middle_proximal", Vector3d(0, 0.03, -0.0094));
+  const sim::Colour front = colour_near("middle_proximal", Vector3d(0, 0.03, 0.0094));
+  EXPECT_TRUE((front.array() > back.array()).all()) << front.transpose() << " / " << back.transpose();
+}
+
 TEST(AddGcpToScene, DrawsThreeAxesAndTheApproachArrowFromTheGcp) {
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
   X_WG.translation() = Vector3d(0.1, 0.2, 0.3);
