@@ -55,6 +55,19 @@ class RenderCommand : public ::testing::Test {
   fs::path dir_;
 };
 
+TEST_F(RenderCommand, DrawsTheHandAsItsSkinOrItsLinksAsAsked) {
+  const std::string base = "render " + Scene("cylinder") + " --size 160x120 --view iso -o ";
+  const CliRun skin = Graspsim(base + Path("skin.png"));
+  const CliRun links = Graspsim(base + Path("links.png") + " --hand links");
+  ASSERT_EQ(skin.code, 0) << skin.output;
+  ASSERT_EQ(links.code, 0) << links.output;
+  EXPECT_NE(sim::ReadPng(Path("skin.png")), sim::ReadPng(Path("links.png")));
+  const CliRun bad = Graspsim(base + Path("bad.png") + " --hand mitten");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_THAT(bad.output, HasSubstr("--hand"));
+  EXPECT_FALSE(fs::exists(Path("bad.png")));
+}
+
 TEST_F(RenderCommand, DrawsTheCylinderSceneAtTheRequestedSize) {
   const CliRun run = Graspsim("render " + Scene("cylinder") + " -o " + Path("c.png") +
                            " --size 160x120 --view iso");

@@ -206,6 +206,21 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_FALSE(s.output.png);
 }
 
+TEST(SceneValues, PictureKeysChooseTheHandLookTheGraspViewAndRejectedPictures) {
+  const SceneSpec defaults = Parse(kPart);
+  EXPECT_TRUE(defaults.render.hand_skin);
+  EXPECT_TRUE(defaults.render.best_grasp_view);
+  EXPECT_FALSE(defaults.output.rejected);
+  const SceneSpec s = Parse(Lines({kPart, "render: {hand: links, grasp_view: fixed}",
+                                   "output: {rejected: true}"}));
+  EXPECT_FALSE(s.render.hand_skin);
+  EXPECT_FALSE(s.render.best_grasp_view);
+  EXPECT_TRUE(s.output.rejected);
+  const std::string error = ErrorOf(Lines({kPart, "render: {hand: mitten}"}));
+  EXPECT_THAT(error, ::testing::HasSubstr("t.yaml:2"));
+  EXPECT_THAT(error, ::testing::HasSubstr("skin"));
+}
+
 TEST(SceneUnits, UnsuffixedLengthsAreScaledToMetres) {
   for (const auto& [unit, scale] : std::vector<std::pair<std::string, double>>{
            {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"inch", 0.0254}}) {
