@@ -149,7 +149,8 @@ sim::RenderScene PartOnly(const PlanRequest& request) {
 // hand's framing points go to the out parameters
 sim::RenderScene HandAndPart(const PlanRequest& request, const hand::HandModel& hand,
                              const GraspResult& grasp, HandLook look,
-                             std::vector<Vector3d>* hand_points_W) {
+                             std::vector<Vector3d>* hand_points_W,
+                             const hand::HandModel* second_hand) {
   sim::RenderScene scene = PartOnly(request);
   HandStyle style;
   style.look = look;
@@ -158,7 +159,12 @@ sim::RenderScene HandAndPart(const PlanRequest& request, const hand::HandModel& 
     style.opacity = kRejectedOpacity;
   }
   sim::RenderScene hand_only;
-  const sim::TriangleMesh skin = DrawHand(hand_only, hand, grasp.joints, grasp.X_WH(), style);
+  sim::TriangleMesh skin = DrawHand(hand_only, hand, grasp.joints, grasp.X_WH(), style);
+  if (grasp.pair && second_hand) {
+    const sim::TriangleMesh other = DrawHand(hand_only, *second_hand, grasp.pair->second.joints,
+                                             grasp.pair->second.X_WH(), style);
+    skin.vertices.insert(skin.vertices.end(), other.vertices.begin(), other.vertices.end());
+  }
   if (hand_points_W != nullptr)
     *hand_points_W = look == HandLook::kSkin ? skin.vertices : sim::FramingPoints(hand_only);
   for (auto& m : hand_only.meshes) scene.meshes.push_back(std::move(m));
@@ -188,8 +194,9 @@ void AddObstacles(sim::RenderScene& scene, const PlanRequest& request) {
 }  // namespace
 
 sim::RenderScene GraspScene(const PlanRequest& request, const hand::HandModel& hand,
-                            const GraspResult& grasp, HandLook look) {
-  sim::RenderScene scene = HandAndPart(request, hand, grasp, look, nullptr);
+                            const GraspResult& grasp, const hand::HandModel* second_hand,
+                            HandLook look) {
+  sim::RenderScene scene = HandAndPart(request, hand, grasp, look, nullptr, second_hand);
   AddObstacles(scene, request);
   return scene;
 }
@@ -340,9 +347,11 @@ void LabelRejected(sim::Image& image, const std::string& reason) {
 
 sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
                        const hand::HandModel& hand, const GraspResult& grasp,
-                       const Vector3d& approach_W, const GraspPictureOptions& options) {
+                       const Vector3d& approach_W, const GraspPictureOptions& options,
+                       const hand::HandModel* second_hand) {
   std::vector<Vector3d> hand_W;
-  sim::RenderScene scene = HandAndPart(request, hand, grasp, options.hand, &hand_W);
+  sim::RenderScene scene =
+      HandAndPart(request, hand, grasp, options.hand, &hand_W, second_hand);
   const Vector3d fixed = sim::ViewDirection(options.view, approach_W);
   sim::Camera camera;
   if (options.choose_view) {
@@ -396,7 +405,8 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
                                              const hand::HandModel& hand,
                                              const std::vector<GraspResult>& ranked,
                                              const Vector3d& approach_W,
-                                             const SnapshotSettings& settings) {
+                                             const SnapshotSettings& settings,
+                                             const hand::HandModel* second_hand) {
   std::vector<std::string> written;
   if (ranked.empty()) return written;
   sim::Renderer renderer(settings.width, settings.height, settings.supersample);
@@ -418,7 +428,8 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
   std::vector<std::string> captions;
   for (int i = 0; i < n; ++i) {
     const GraspResult& g = ranked[shown[i]];
-    images.push_back(RenderGrasp(renderer, request, hand, g, approach_W, settings.picture));
+    images.push_back(
+        RenderGrasp(renderer, request, hand, g, approach_W, settings.picture, second_hand));
     char name[64];
     std::snprintf(name, sizeof name, "grasp_%02d_id%d.png", i + 1, g.id);
     const std::string path = (std::filesystem::path(dir) / name).string();
@@ -426,7 +437,11 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
     written.push_back(path);
     char caption[160];
     std::snprintf(caption, sizeof caption, "#%d  id %d  eps %.4f", i + 1, g.id, g.epsilon);
-    std::string second = g.usable() ? std::to_string(g.contacts.size()) + " contacts" : g.rejection;
+    const std::string count =
+        g.pair ? std::to_string(g.pair->first.contacts.size()) + "+" +
+                     std::to_string(g.pair->second.contacts.size())
+               : std::to_string(g.contacts.size());
+    std::string second = g.usable() ? count + " contacts" : g.rejection;
     if (g.group > 0) {
       char extra[96];
       std::snprintf(extra, sizeof extra, ", group of %d", g.group_size);

@@ -30,9 +30,11 @@ struct GraspPictureOptions {
 /// The scene of one grasp: part at its pose, obstacles see-through, the hand in the grasp's
 /// pose and joint angles, a sphere at each contact and its friction cone (half angle atan mu),
 /// both shown over the skin (only the part and obstacles hide them). A rejected grasp's hand
-/// is drawn in a see-through red.
+/// is drawn in a see-through red. A two-hand grasp (grasp.pair) shows second_hand too when it
+/// is given.
 sim::RenderScene GraspScene(const PlanRequest& request, const hand::HandModel& hand,
-                            const GraspResult& grasp, HandLook look = HandLook::kSkin);
+                            const GraspResult& grasp, const hand::HandModel* second_hand = nullptr,
+                            HandLook look = HandLook::kSkin);
 
 /// Where a grasp's contacts show from: a view direction and what it sees.
 struct GraspView {
@@ -65,9 +67,11 @@ std::vector<Eigen::Vector3d> GraspFramingPoints(const PlanRequest& request,
                                                 const GraspResult& grasp, double radius);
 
 /// Renders one grasp as `options` say; approach_W is the approach direction (kApproach views).
+/// A two-hand grasp shows second_hand when given (the view's hand occlusion tests the first).
 sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
                        const hand::HandModel& hand, const GraspResult& grasp,
-                       const Eigen::Vector3d& approach_W, const GraspPictureOptions& options = {});
+                       const Eigen::Vector3d& approach_W, const GraspPictureOptions& options = {},
+                       const hand::HandModel* second_hand = nullptr);
 
 /// Writes "REJECTED: <reason>" in a red band across the top of the image (cut to fit).
 void LabelRejected(sim::Image& image, const std::string& reason);
@@ -91,10 +95,12 @@ struct SnapshotSettings {
 /// written. Without usable grasps: the first `top` grasps labelled as rejected when
 /// settings.rejected, else only contact_sheet.png showing the part and the rejection counts.
 /// Nothing is written for an empty list. Throws InputError if a file cannot be written.
+/// Two-hand grasps show second_hand when given.
 std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanRequest& request,
                                              const hand::HandModel& hand,
                                              const std::vector<GraspResult>& ranked,
                                              const Eigen::Vector3d& approach_W,
-                                             const SnapshotSettings& settings);
+                                             const SnapshotSettings& settings,
+                                             const hand::HandModel* second_hand = nullptr);
 
 }  // namespace graspsim::planner

@@ -1,6 +1,6 @@
 // Grasp pictures: the chosen view sees contacts the fixed view misses, a finger between a contact
-// and the eye hides it, a large part does not shrink the framing, rejected grasps are drawn only
-// when asked and then carry their reason.
+// and the eye hides it, a large part does not shrink the framing, a two-hand grasp draws both
+// hands, rejected grasps are drawn only when asked and then carry their reason.
 #include "planner/render/grasp_render.h"
 
 #include <gtest/gtest.h>
@@ -124,6 +124,37 @@ TEST(GraspFramingPoints, FrameTheHandAndThePartNearItNotAWholeLargePart) {
   const std::vector<Vector3d> whole = GraspFramingPoints(small, hand_W, g, 0.06);
   for (const Vector3d& v : small.part_mesh_P.vertices)
     EXPECT_NE(std::find(whole.begin(), whole.end(), v), whole.end());
+}
+
+TEST(GraspScene, DrawsTheSecondHandOfATwoHandGraspWhenItIsGiven) {
+  const hand::HandModel right = hand::BuiltInHand("human");
+  const hand::HandModel left = hand::BuiltInHand("human", hand::Side::kLeft);
+  PlanRequest request;
+  request.part_mesh_P.vertices = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}};
+  request.part_mesh_P.triangles = {{0, 1, 2}};
+  GraspResult g;
+  g.joints = Eigen::VectorXd::Zero(right.num_dofs());
+  // the hand is drawn as its collision primitives: capsules and RSS
+  const auto count = [](const sim::RenderScene& r) { return r.capsules.size() + r.rsses.size(); };
+  const HandLook links = HandLook::kLinks;
+  const std::size_t one = count(GraspScene(request, right, g, nullptr, links));
+  ASSERT_GT(one, 0u);
+  HandPair pair;
+  pair.second.joints = Eigen::VectorXd::Zero(left.num_dofs());
+  pair.second.p_WH = Eigen::Vector3d(0.5, 0, 0);
+  g.pair = pair;
+  EXPECT_EQ(count(GraspScene(request, right, g, nullptr, links)), one) << "no second hand model given";
+  sim::RenderScene hand_only;
+  AddHandToScene(hand_only, left, pair.second.joints, pair.second.X_WH());
+  const sim::RenderScene both = GraspScene(request, right, g, &left, links);
+  ASSERT_EQ(count(both), one + count(hand_only));
+  // the second hand's primitives sit where its palm is, half a metre from the first's
+  ASSERT_FALSE(hand_only.capsules.empty());
+  EXPECT_TRUE(both.capsules.back().X_WS.isApprox(hand_only.capsules.back().X_WS));
+  EXPECT_GT(both.capsules.back().X_WS.translation().x(), 0.3);
+  // as skin: one mesh per hand
+  const std::size_t part_and_obstacles = 1;
+  EXPECT_EQ(GraspScene(request, right, g, &left).meshes.size(), part_and_obstacles + 2);
 }
 
 class SnapshotFolder : public ::testing::Test {
