@@ -1,4 +1,5 @@
 #include "planner/app/app.h"
+#include "planner/app/pictures.h"
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -328,7 +329,9 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
     shots.width = plan.scene.render.width;
     shots.height = plan.scene.render.height;
     shots.supersample = plan.scene.render.supersample;
-    shots.view = plan.scene.render.view;
+    shots.picture = GraspPictureOptionsOf(plan.scene);
+    shots.rejected = plan.scene.output.rejected;
+    shots.rejections = plan.result.summary.rejections;
     for (const std::string& p :
          planner::WriteGraspSnapshots(dir, plan.request, plan.hand, plan.result.grasps,
                                       plan.result.approach.d_W, shots,
