@@ -7,6 +7,7 @@
 #   scene/    the scene file: YAML -> each stage's own parameter structs
 #   app/      one library call per command (check, color, render, plan, shake), used by every
 #             front end
+#   serve/    `graspsim serve`: the JSON API and the browser page over app:: calls
 #   cli/      the graspsim program: parse options, call one app function, print
 add_subdirectory(quality)
 
@@ -22,4 +23,5 @@ add_subdirectory(shake)
 add_subdirectory(render)
 add_subdirectory(scene)
 add_subdirectory(app)
+add_subdirectory(serve)
 add_subdirectory(cli)

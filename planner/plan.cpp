@@ -249,9 +249,19 @@ struct Sampled {
   std::string diagnosis;
 };
 
+// one finished sample into the live counts (any thread)
+void CountLive(const GraspResult& g, PlanLiveCounts& live) {
+  if (g.force_closure) live.force_closure.fetch_add(1);
+  if (!g.usable()) return;
+  live.usable.fetch_add(1);
+  double best = live.best_epsilon.load();
+  while (g.epsilon > best && !live.best_epsilon.compare_exchange_weak(best, g.epsilon)) {
+  }
+}
+
 Sampled SampleInRounds(const Planner& planner, const PlanRequest& request,
                        const PlanProgress& progress, const std::function<double()>& elapsed,
-                       const PlanResult* resume, RejectionTally& tally) {
+                       const PlanResult* resume, RejectionTally& tally, PlanLiveCounts* live) {
   const PlanSettings& s = request.settings;
   const int total = s.grasps ? *s.grasps : s.max_samples;
   const int round = s.diagnose_after > 0 ? s.diagnose_after : 500;
@@ -295,6 +305,7 @@ Sampled SampleInRounds(const Planner& planner, const PlanRequest& request,
         [&](Planner::Worker& w, int index) -> std::optional<GraspResult> {
       GraspResult g = planner.RunSampleWithRoll(
           w, index, DrawSampleNear(s.seed, index, good_rolls, share, kNearSpread).roll);
+      if (live) CountLive(g, *live);
       if (index < round) {
         const std::lock_guard<std::mutex> lock(kinds_mutex);
         if (g.usable()) round0_usable = true;
@@ -378,7 +389,8 @@ PlanResult Plan(const PlanRequest& request, const hand::HandModel& hand,
       if (!g.usable()) rejected.push_back(g);
     tally.Restore(control.resume->summary, rejected);
   }
-  Sampled sampled = SampleInRounds(planner, request, progress, elapsed, control.resume, tally);
+  Sampled sampled = SampleInRounds(planner, request, progress, elapsed, control.resume, tally,
+                                   control.live);
   result.grasps = std::move(sampled.usable);
   for (GraspResult& g : tally.examples()) result.grasps.push_back(std::move(g));
   RankGrasps(result.grasps, s.rank_by);

@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct PlanResult {
 /// Progress of a run: (samples done, seconds elapsed), called from the calling thread.
 using PlanProgress = std::function<void(int, double)>;
 
+/// Counts of a running plan, updated by the sampling threads as each sample finishes (for a
+/// live display: `serve` polls them while Plan runs). They count this run's samples only.
+struct PlanLiveCounts {
+  std::atomic<int> force_closure{0};  ///< samples in force closure (usable or not)
+  std::atomic<int> usable{0};         ///< force closure and no obstacle collision
+  /// largest epsilon of a usable grasp so far; -infinity while there is none
+  std::atomic<double> best_epsilon{-std::numeric_limits<double>::infinity()};
+};
+
 /// Where a run starts (it is stopped by PlanSettings::cancel: the result is then marked
 /// interrupted).
 struct PlanControl {
@@ -44,6 +54,8 @@ struct PlanControl {
   /// sampling continues at sample resume->summary.samples and the result is the one an
   /// uninterrupted run would have given
   const PlanResult* resume = nullptr;
+  /// when set, the run keeps these counts up to date (not owned)
+  PlanLiveCounts* live = nullptr;
 };
 
 /// Plans grasps for the request with `hand`: every usable grasp, and of the rejected samples

@@ -49,8 +49,18 @@ graspsim_tests(planner/shake shake_tests graspsim::shake)
 graspsim_tests(planner/render render_tests graspsim::render)
 graspsim_tests(planner/scene scene_tests graspsim::scene)
 graspsim_tests(planner/app app_tests graspsim::app TBB::tbb)
+graspsim_tests(planner/serve serve_tests graspsim::serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json)
 foreach(target cli_tests cli_tests_slow)
   target_compile_definitions(${target} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
   add_dependencies(${target} graspsim)
 endforeach()
+
+# The serve page in Debian's chromium, headless: node's test runner with playwright-core (both
+# from scripts/setup: node from Debian, playwright-core from planner/serve/web/package-lock.json).
+# Labelled browser (and slow: the sanitizer run skips it, it drives the Release program).
+find_program(GRASPSIM_NODE node REQUIRED)
+add_test(NAME serve_page_browser
+  COMMAND ${GRASPSIM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/planner/serve/page_test.mjs)
+set_tests_properties(serve_page_browser PROPERTIES LABELS "browser;slow" TIMEOUT 600
+  ENVIRONMENT "GRASPSIM_BINARY=$<TARGET_FILE:graspsim>")

@@ -215,6 +215,14 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top);
 
+/// The shake test of one grasp as ShakeGrasps runs it (the scene's part mass and shake settings,
+/// the grasp's friction), with its phases and, when record_period_s > 0, the part's motion
+/// relative to the palm about every record_period_s (for a replay). Throws InputError as
+/// planner::ShakeTestReport.
+planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                      const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
+                                      const planner::GraspResult& grasp, double record_period_s);
+
 /// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,
 /// everything else in the file unchanged).
 void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken);

@@ -25,6 +25,21 @@ std::string ResolveScene(const std::string& recorded, const std::string& grasps_
   throw InputError(grasps_path + ": scene '" + recorded + "' not found: give --scene");
 }
 
+// the planner's part: its mass (1 kg when the scene gives none) and centre of mass
+planner::ShakePart ScenePart(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                             const Eigen::Isometry3d& X_WP) {
+  return planner::ShakePartFromMesh(meshes.part_P, X_WP, scene.part.mass.value_or(1.0),
+                                    scene.part.p_PCm, scene.shake.params.part_density);
+}
+
+// the scene's shake parameters with the grasp's friction
+planner::ShakeParams GraspShakeParams(const planner::SceneSpec& scene,
+                                      const planner::GraspResult& grasp) {
+  planner::ShakeParams params = scene.shake.params;
+  params.mu = grasp.quality.mu;
+  return params;
+}
+
 }  // namespace
 
 PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
@@ -42,20 +57,23 @@ PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top) {
-  // the planner's part: its mass (1 kg when the scene gives none) and centre of mass
-  const planner::ShakePart part = planner::ShakePartFromMesh(
-      meshes.part_P, X_WP, scene.part.mass.value_or(1.0), scene.part.p_PCm,
-      scene.shake.params.part_density);
+  const planner::ShakePart part = ScenePart(scene, meshes, X_WP);
   std::vector<int> shaken;
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
     planner::GraspResult& g = grasps[i];
     if (!g.usable()) continue;
-    planner::ShakeParams params = scene.shake.params;
-    params.mu = g.quality.mu;
-    g.shake = planner::ShakeTest(hand, g, part, params);
+    g.shake = planner::ShakeTest(hand, g, part, GraspShakeParams(scene, g));
     shaken.push_back(static_cast<int>(i));
   }
   return shaken;
+}
+
+planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                      const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
+                                      const planner::GraspResult& grasp, double record_period_s) {
+  planner::ShakeParams params = GraspShakeParams(scene, grasp);
+  params.record_period_s = record_period_s;
+  return planner::ShakeTestReport(hand, grasp, ScenePart(scene, meshes, X_WP), params);
 }
 
 void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {

@@ -54,6 +54,9 @@ void AddQualityCommand(CLI::App& app);
 /// graspsim batch STUDY -o DIR: a study of many plans (planner/cli/batch_command.cpp).
 void AddBatchCommand(CLI::App& app);
 
+/// graspsim serve SCENE: the browser session (planner/cli/serve_command.cpp).
+void AddServeCommand(CLI::App& app);
+
 /// graspsim shake GRASPS.json: dynamic shake test of the best grasps (planner/cli/shake_command.cpp).
 void AddShakeCommand(CLI::App& app);
 

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   graspsim::cli::AddPlanCommand(app);
   graspsim::cli::AddShakeCommand(app);
   graspsim::cli::AddBatchCommand(app);
+  graspsim::cli::AddServeCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -71,6 +71,7 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.pip_torque_nm, "pip_torque_nm");
   CheckNonNegative(p.dip_torque_nm, "dip_torque_nm");
   CheckNonNegative(p.other_torque_nm, "other_torque_nm");
+  CheckNonNegative(p.record_period_s, "record_period_s");
   if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.1)) {
     std::ostringstream s;
     s << "shake parameter bone_mass_fraction should be in (0, 0.1] (was "
@@ -288,10 +289,11 @@ Vector3d PhaseGravity(const ShakePhase& ph, const Isometry3d& X_WH, const ShakeP
 
 // Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
 // `offset` is given, it receives the largest distance of a planned contact from the part's
-// collision surface, and `squeeze` the rig's squeeze.
+// collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
+// motion relative to the palm is appended to `frames` (as phase `index`).
 void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
-              double* squeeze) {
+              double* squeeze, int index, std::vector<ShakeFrame>& frames) {
   const bool exact = p.mode == ShakeMode::kExactMesh;
   const double dt = p.timestep_s;
   const double hold = ph.name == "oscillate" ? p.oscillation_s : p.duration_s;
@@ -310,6 +312,20 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
   const int mover = exact ? rig.palm : rig.part;
   const Isometry3d X_WM0 = w.BodyPose(mover);
   const Matrix3d R_HW = grasp.X_WH.linear().transpose();
+  const long record_every =
+      p.record_period_s > 0 ? std::max(1L, std::lround(p.record_period_s / dt)) : 0;
+  // the part's motion relative to the palm, the palm held at its grasped pose
+  const auto record = [&](double t, const Vector3d& g) {
+    const Isometry3d X = w.BodyPose(mover);
+    ShakeFrame f;
+    f.t_s = t;
+    f.phase = index;
+    f.D_W = exact ? Isometry3d(X_WM0 * X.inverse(Eigen::Isometry))
+                  : Isometry3d(X * X_WM0.inverse(Eigen::Isometry));
+    f.gravity_W = g;
+    frames.push_back(f);
+  };
+  if (record_every) record(timeline, Vector3d::Zero());
   double worst = -1;
   for (long s = 1; s <= steps; ++s) {
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
@@ -354,7 +370,10 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
       ph.worst_s = timeline + s * dt;
       if (finite && slip > 0) ph.slip_direction_H = d_H / slip;
     }
-    if (!finite || slip > p.slip_m || angle > p.slip_angle_rad) {
+    const bool fell = !finite || slip > p.slip_m || angle > p.slip_angle_rad;
+    if (record_every && finite && (s % record_every == 0 || s == steps || fell))
+      record(timeline + s * dt, g);
+    if (fell) {
       ph.fell_at_s = timeline + s * dt;
       ph.fell_while_squeezing = s <= settle_steps;
       ph.fell_by_rotation = finite && slip <= p.slip_m;
@@ -436,7 +455,7 @@ ShakeReport ShakePrepared(const hand::HandModel& hand, const PreparedGrasp& gras
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
     RunPhase(hand, grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
-             i == 0 ? &squeeze : nullptr);
+             i == 0 ? &squeeze : nullptr, static_cast<int>(i), report.trajectory);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
                  std::max(1L, std::lround(hold / params.timestep_s))) *

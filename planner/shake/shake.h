@@ -18,6 +18,7 @@
 //   std::vector<planner::ShakeReport> all = planner::ShakeGrasps(hand, grasps, part, params, 4);
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ struct ShakeParams {
   /// the hand as a whole has the part's mass; lighter bones make Bullet's iterative solver
   /// converge worse on the palm-bone chains). At most 0.1.
   double bone_mass_fraction = 0.05;
+  /// > 0: record the part's motion relative to the palm about every this many seconds of the
+  /// timeline (ShakeReport::trajectory, for replaying the test); 0: record nothing.
+  double record_period_s = 0;
 };
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm
@@ -99,9 +103,23 @@ struct ShakePhase {
   int contacts_touching_at_end = 0;        ///< contact links touching the part at its end
 };
 
+/// One recorded instant of the test (ShakeParams::record_period_s): where the part is relative
+/// to the palm, drawn with the palm kept at its grasped pose.
+struct ShakeFrame {
+  double t_s = 0;        ///< timeline time
+  int phase = 0;         ///< index into ShakeReport::phases
+  /// Rigid motion of the part in the grasp's world frame with the palm held at its grasped pose:
+  /// the part's points are at D_W * p_W (p_W as grasped). Identity at the grasp.
+  Eigen::Isometry3d D_W = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d gravity_W = Eigen::Vector3d::Zero();  ///< field on the part (m/s^2, with shake)
+};
+
 struct ShakeReport {
   ShakeOutcome outcome;
   std::vector<ShakePhase> phases;
+  /// The part's motion relative to the palm, in timeline order (each phase from the grasp, its
+  /// last frame at its end or its fall); empty unless params.record_period_s > 0.
+  std::vector<ShakeFrame> trajectory;
 };
 
 /// Runs every phase, each from the grasped pose (independent trials, concatenated on one

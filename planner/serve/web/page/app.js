@@ -1,0 +1,463 @@
+// The page of `graspsim serve`: a three.js view of the scene and the controls of the session.
+// Everything it knows comes from the JSON API (README "serve"); it keeps no results of its own.
+// Frames: the world is z-up; the part's group sits at the part pose, and everything the API
+// gives in the part frame (approach, hands, contacts, shake motion) is a child of it.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+const $ = (id) => document.getElementById(id);
+
+// what the tests read (window.graspsim.state) and call (project)
+const state = {
+  ready: false, colour: 'none', approach: null, grip: '', side: 'right', size: '',
+  plan: { state: 'idle' }, grasps: [], selected: null, shake: null, replaying: false,
+  saved: null, error: '',
+};
+
+async function api(method, path, body) {
+  const init = { method, headers: {} };
+  if (body !== undefined) {
+    init.body = JSON.stringify(body);
+    init.headers['Content-Type'] = 'application/json';
+  }
+  const res = await fetch(path, init);
+  const json = await res.json().catch(() => ({ error: `HTTP ${res.status}` }));
+  if (!res.ok) {
+    state.error = json.error || `HTTP ${res.status}`;
+    $('message').textContent = state.error;
+    throw new Error(state.error);
+  }
+  state.error = '';
+  $('message').textContent = '';
+  return json;
+}
+
+// ---- three.js view -------------------------------------------------------------------------------
+
+const view = $('view');
+const renderer = new THREE.WebGLRenderer({ antialias: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+view.appendChild(renderer.domElement);
+const scene3 = new THREE.Scene();
+scene3.background = new THREE.Color(0xe9ecf1);
+const camera = new THREE.PerspectiveCamera(35, 1, 0.001, 100);
+camera.up.set(0, 0, 1);
+const controls = new OrbitControls(camera, renderer.domElement);
+scene3.add(new THREE.HemisphereLight(0xffffff, 0x8890a0, 1.6));
+const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+sun.position.set(1, -2, 3);
+scene3.add(sun);
+
+const partGroup = new THREE.Group();   // at the part pose: children are in the part frame
+scene3.add(partGroup);
+const partMaterial = new THREE.MeshStandardMaterial({ color: 0x9eadc4, metalness: 0.1, roughness: 0.6,
+                                                       side: THREE.DoubleSide });
+const colourMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8,
+                                                         side: THREE.DoubleSide });
+const skinMaterial = new THREE.MeshStandardMaterial({ color: 0xe3b799, roughness: 0.7 });
+let partMesh = null, colourMesh = null, replayPart = null;
+const approachGroup = new THREE.Group();
+const suggestionGroup = new THREE.Group();
+const handGroup = new THREE.Group();
+partGroup.add(approachGroup, suggestionGroup, handGroup);
+let scale = 0.1;  // m: the part's size, for glyphs
+
+function resize() {
+  const w = view.clientWidth, h = view.clientHeight;
+  renderer.setSize(w, h);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', resize);
+
+function setPose(object, pose) {
+  const [x, y, z] = pose.position;
+  const [qw, qx, qy, qz] = pose.quaternion;
+  object.position.set(x, y, z);
+  object.quaternion.set(qx, qy, qz, qw);
+}
+
+function geometry(mesh, colours) {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(mesh.vertices, 3));
+  if (colours) g.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
+  g.setIndex(mesh.triangles);
+  g.computeVertexNormals();
+  return g;
+}
+
+function clear(group) {
+  while (group.children.length) {
+    const c = group.children.pop();
+    c.traverse((o) => o.geometry && o.geometry.dispose());
+  }
+}
+
+function arrow(tip, dir, length, colour) {
+  const d = new THREE.Vector3(...dir).normalize();
+  const tail = new THREE.Vector3(...tip).addScaledVector(d, -length);
+  return new THREE.ArrowHelper(d, tail, length, colour, 0.25 * length, 0.12 * length);
+}
+
+function render() {
+  controls.update();
+  renderer.render(scene3, camera);
+}
+
+// ---- scene ---------------------------------------------------------------------------------------
+
+let info = null;
+
+async function loadScene() {
+  info = await api('GET', '/api/scene');
+  $('scene-name').textContent = `${info.name} (${info.units})`;
+  const meshes = await api('GET', '/api/meshes');
+  setPose(partGroup, info.part.pose);
+  partMesh = new THREE.Mesh(geometry(meshes.part), partMaterial);
+  partGroup.add(partMesh);
+  meshes.obstacles.forEach((o, i) => {
+    const m = new THREE.Mesh(geometry(o), new THREE.MeshStandardMaterial({
+      color: 0xc9c2b6, transparent: true, opacity: 0.35, depthWrite: false, side: THREE.DoubleSide }));
+    setPose(m, info.obstacles[i].pose);
+    m.name = o.name;
+    scene3.add(m);
+  });
+  // the assembly path: the part's outline at every pose and the line its origin follows
+  if (info.assembly_path.length) {
+    const ghost = new THREE.MeshBasicMaterial({ color: 0x3a7bd5, transparent: true, opacity: 0.08,
+                                                depthWrite: false });
+    const points = [];
+    for (const pose of info.assembly_path) {
+      const m = new THREE.Mesh(partMesh.geometry, ghost);
+      setPose(m, pose);
+      scene3.add(m);
+      points.push(new THREE.Vector3(...pose.position));
+    }
+    scene3.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
+                              new THREE.LineBasicMaterial({ color: 0x1c4fa0 })));
+  }
+  // frame the part
+  const lo = new THREE.Vector3(...info.part.bounds_min), hi = new THREE.Vector3(...info.part.bounds_max);
+  scale = lo.distanceTo(hi);
+  const centre = partGroup.localToWorld(lo.clone().add(hi).multiplyScalar(0.5));
+  controls.target.copy(centre);
+  camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.3));
+  camera.near = scale / 100;
+  camera.far = scale * 100;
+  camera.updateProjectionMatrix();
+
+  // hand and grips
+  state.side = info.hand.side;
+  state.size = info.hand.size;
+  $('side').value = info.hand.side;
+  $('size').innerHTML = '<option value="">model size</option>' + info.hand.percentiles.map(
+    (p) => `<option value="${p.name}">${p.name} (${Math.round(p.length_m * 1000)} mm)</option>`).join('');
+  $('size').value = info.hand.size;
+  if (info.planner.time_s) $('time-budget').value = info.planner.time_s;
+  await loadGrips(info.grip);
+  if (info.approach) showApproach(info.approach);
+  const status = info.plan;
+  state.plan = status;
+}
+
+async function loadGrips(selected) {
+  const g = await api('GET', '/api/grips');
+  state.grip = selected || g.selected;
+  $('grips').innerHTML = '';
+  for (const grip of g.grips) {
+    const div = document.createElement('div');
+    div.className = 'grip' + (grip.name === state.grip ? ' selected' : '');
+    div.dataset.name = grip.name;
+    div.title = grip.description;
+    div.innerHTML = `<img alt="${grip.name}" src="${grip.thumbnail}?side=${state.side}"><span>${grip.name}</span>`;
+    div.addEventListener('click', () => chooseGrip(grip.name));
+    $('grips').appendChild(div);
+  }
+}
+
+async function chooseGrip(name) {
+  const r = await api('POST', '/api/grip', { name });
+  state.grip = r.grip;
+  for (const d of document.querySelectorAll('.grip')) d.classList.toggle('selected', d.dataset.name === r.grip);
+}
+
+async function chooseHand() {
+  const body = { side: $('side').value };
+  if ($('size').value) body.size = $('size').value;
+  const r = await api('POST', '/api/hand', body);
+  state.side = r.hand.side;
+  state.size = r.hand.size;
+  await loadGrips(state.grip);
+}
+
+// ---- colouring -----------------------------------------------------------------------------------
+
+const colourCache = {};
+
+async function chooseColour(method) {
+  state.colour = method;
+  clear(suggestionGroup);
+  if (colourMesh) { partGroup.remove(colourMesh); colourMesh = null; }
+  $('legend').hidden = method === 'none';
+  $('suggestions').innerHTML = '';
+  if (method === 'none') { partMesh.visible = true; return; }
+  $('message').textContent = `colouring (${method})...`;
+  const c = colourCache[method] || (colourCache[method] = await api('GET', `/api/color/${method}`));
+  $('message').textContent = '';
+  if (state.colour !== method) return;
+  colourMesh = new THREE.Mesh(geometry(c, c.colours), colourMaterial);
+  partGroup.add(colourMesh);
+  partMesh.visible = false;
+  const stops = c.legend.map((s, i) => `rgb(${s.colour.map((v) => Math.round(v * 255)).join(',')}) ${100 * i / (c.legend.length - 1)}%`);
+  $('legend-bar').style.background = `linear-gradient(to right, ${stops.join(', ')})`;
+  $('legend-lo').textContent = `${Math.round(c.red_m * 1000)} mm`;
+  $('legend-hi').textContent = `${Math.round(c.blue_m * 1000)} mm`;
+  $('legend-title').textContent = method === 'psd' ? 'shortest distance to obstacles' : 'clearance along the normal';
+  c.suggestions.forEach((s, i) => {
+    const ball = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.02, 16, 12),
+                                new THREE.MeshStandardMaterial({ color: 0x16a34a }));
+    ball.position.set(...s.point);
+    suggestionGroup.add(ball);
+    const b = document.createElement('button');
+    b.textContent = `suggestion ${i + 1} (${Math.round(s.min_value_m * 1000)} mm)`;
+    b.addEventListener('click', () => setApproach(s.point));
+    $('suggestions').appendChild(b);
+  });
+}
+
+// ---- approach ------------------------------------------------------------------------------------
+
+function showApproach(a) {
+  state.approach = a;
+  clear(approachGroup);
+  approachGroup.add(arrow(a.snapped, a.arrow, scale * 0.6, 0xd42020));
+  const dot = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.015, 16, 12),
+                             new THREE.MeshStandardMaterial({ color: 0xd42020 }));
+  dot.position.set(...a.snapped);
+  approachGroup.add(dot);
+  const u = info.units === 'mm' ? 1000 : info.units === 'cm' ? 100 : info.units === 'inch' ? 1 / 0.0254 : 1;
+  $('approach-point').textContent = `point (${a.snapped.map((v) => (v * u).toFixed(1)).join(', ')}) ${info.units}, ` +
+    `tilt ${a.tilt_deg.map((v) => v.toFixed(0)).join(', ')} deg`;
+  $('tilt-a').value = a.tilt_deg[0]; $('tilt-a-out').textContent = a.tilt_deg[0].toFixed(0);
+  $('tilt-b').value = a.tilt_deg[1]; $('tilt-b-out').textContent = a.tilt_deg[1].toFixed(0);
+}
+
+async function setApproach(point) {
+  const tilt = [Number($('tilt-a').value), Number($('tilt-b').value)];
+  const r = await api('POST', '/api/approach', { point, tilt_deg: tilt });
+  showApproach(r.approach);
+}
+
+function pickPart(event) {
+  const rect = renderer.domElement.getBoundingClientRect();
+  const ndc = new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1,
+                                -((event.clientY - rect.top) / rect.height) * 2 + 1);
+  const ray = new THREE.Raycaster();
+  ray.setFromCamera(ndc, camera);
+  const target = colourMesh || partMesh;
+  const hit = ray.intersectObject(target, false)[0];
+  if (!hit) return;
+  const p = partGroup.worldToLocal(hit.point.clone());
+  setApproach([p.x, p.y, p.z]).catch(() => {});
+}
+
+let down = null;
+renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+renderer.domElement.addEventListener('pointerup', (e) => {
+  if (down && Math.hypot(e.clientX - down[0], e.clientY - down[1]) < 4) pickPart(e);
+  down = null;
+});
+
+for (const id of ['tilt-a', 'tilt-b']) {
+  $(id).addEventListener('input', () => { $(`${id}-out`).textContent = $(id).value; });
+  $(id).addEventListener('change', () => { if (state.approach) setApproach(state.approach.snapped).catch(() => {}); });
+}
+
+// ---- plan ----------------------------------------------------------------------------------------
+
+let polling = null;
+
+async function startPlan() {
+  const time_s = Number($('time-budget').value);
+  state.plan = await api('POST', '/api/plan', { time_s });
+  $('plan').disabled = true;
+  $('cancel').disabled = false;
+  showPlan(state.plan);
+  polling = setInterval(pollPlan, 250);
+}
+
+function showPlan(p) {
+  const eps = p.best_epsilon == null ? '-' : p.best_epsilon.toFixed(4);
+  $('plan-status').textContent = `${p.state}: ${p.samples} samples, ${p.force_closure} force closure, ` +
+    `${p.usable} usable, best epsilon ${eps}, ${p.seconds.toFixed(1)} s` +
+    (p.error ? `\n${p.error}` : '') + (p.summary && p.summary.diagnosis ? `\n${p.summary.diagnosis}` : '');
+  $('plan-progress').value = p.time_s ? Math.min(1, p.seconds / p.time_s) : 0;
+}
+
+async function pollPlan() {
+  const p = await api('GET', '/api/plan');
+  state.plan = p;
+  showPlan(p);
+  if (p.state === 'running') return;
+  clearInterval(polling);
+  $('plan').disabled = false;
+  $('cancel').disabled = true;
+  $('plan-progress').value = 1;
+  if (p.summary) await loadGrasps();
+}
+
+async function loadGrasps() {
+  const g = await api('GET', '/api/grasps');
+  state.grasps = g.grasps;
+  $('grasp-count').textContent = `(${g.groups} distinct of ${g.usable} usable, by ${g.rank_by})`;
+  const f = (v, d) => (v == null ? '-' : v.toFixed(d));
+  $('grasps').tBodies[0].innerHTML = g.grasps.map((r) => `<tr data-id="${r.id}">
+    <td>${r.rank}</td><td>${r.id}</td><td>${f(r.epsilon, 4)}</td><td>${r.volume == null ? '-' : r.volume.toExponential(2)}</td>
+    <td>${f(r.natural, 2)}</td><td>${f(r.task, 2)}</td>
+    <td class="${r.shake ? (r.shake.passed ? 'pass' : 'fail') : ''}">${r.shake ? (r.shake.passed ? 'held' : 'fell') : ''}</td></tr>`).join('');
+  for (const tr of $('grasps').tBodies[0].rows) tr.addEventListener('click', () => showGrasp(Number(tr.dataset.id)));
+}
+
+// ---- a grasp: hand, contacts, friction cones; shake and replay ------------------------------------
+
+async function showGrasp(id) {
+  stopReplay();
+  const [g, h] = await Promise.all([api('GET', `/api/grasps/${id}`), api('GET', `/api/grasps/${id}/hand`)]);
+  state.selected = g;
+  state.shake = null;
+  clear(handGroup);
+  handGroup.add(new THREE.Mesh(geometry(h.hand), skinMaterial));
+  const cone = Math.atan(g.mu);
+  for (const c of g.contact_points) {
+    const ball = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.012, 12, 10),
+                                new THREE.MeshStandardMaterial({ color: 0x0f8a2e }));
+    ball.position.set(...c.point);
+    handGroup.add(ball);
+    // friction cone: apex at the contact, opening out of the part (along -normal)
+    const height = scale * 0.12;
+    const geom = new THREE.ConeGeometry(height * Math.tan(cone), height, 24, 1, true);
+    geom.translate(0, -height / 2, 0);  // apex at the origin, opening along -y
+    const m = new THREE.Mesh(geom, new THREE.MeshStandardMaterial({ color: 0xf2c01a, transparent: true,
+                                                                     opacity: 0.5, side: THREE.DoubleSide }));
+    m.position.set(...c.point);
+    m.quaternion.setFromUnitVectors(new THREE.Vector3(0, -1, 0), new THREE.Vector3(...c.normal).negate());
+    handGroup.add(m);
+  }
+  for (const tr of $('grasps').tBodies[0].rows) tr.classList.toggle('selected', Number(tr.dataset.id) === id);
+  $('grasp-detail').textContent = `grasp ${g.id} (${g.grip}, roll ${g.roll_deg.toFixed(0)} deg): epsilon ${g.epsilon.toFixed(4)}, ` +
+    `${g.contact_points.length} contacts, mu ${g.mu} (cones ${g.cone_half_angle_deg.toFixed(1)} deg), ` +
+    `palm gap ${g.palm_gap_mm.toFixed(1)} mm` + (g.shake ? `\nshake: ${g.shake.verdict}` : '');
+  $('shake').disabled = false;
+  $('replay').disabled = true;
+  $('replay-time').disabled = true;
+  $('shake-status').textContent = '';
+}
+
+async function shake() {
+  const id = state.selected.id;
+  $('shake').disabled = true;
+  $('shake-status').textContent = 'shaking...';
+  try {
+    const s = await api('POST', `/api/grasps/${id}/shake`);
+    state.shake = s;
+    const o = s.outcome;
+    $('shake-status').innerHTML = `<span class="${o.passed ? 'pass' : 'fail'}">${o.verdict}</span> ` +
+      `(${s.frames.length} frames, ${o.collision_shape})`;
+    $('replay').disabled = false;
+    $('replay-time').disabled = false;
+    $('replay-time').max = s.frames[s.frames.length - 1].t_s;
+    await loadGrasps();
+    for (const tr of $('grasps').tBodies[0].rows) tr.classList.toggle('selected', Number(tr.dataset.id) === id);
+    startReplay();
+  } finally {
+    $('shake').disabled = false;
+  }
+}
+
+let replayStart = 0;
+
+function showFrame(t) {
+  const frames = state.shake.frames;
+  let k = 0;
+  while (k + 1 < frames.length && frames[k + 1].t_s <= t) ++k;
+  const f = frames[k];
+  if (!replayPart) {
+    replayPart = new THREE.Mesh(partMesh.geometry, partMaterial);
+    partGroup.add(replayPart);
+  }
+  setPose(replayPart, f.motion);
+  partMesh.visible = false;
+  if (colourMesh) colourMesh.visible = false;
+  const phase = state.shake.phases[f.phase];
+  $('shake-status').firstChild && ($('replay-time').value = t);
+  state.replayFrame = k;
+  $('replay').textContent = `Replay (${phase.name} ${t.toFixed(2)} s)`;
+}
+
+function startReplay() {
+  state.replaying = true;
+  replayStart = performance.now();
+}
+
+function stopReplay() {
+  state.replaying = false;
+  if (replayPart) { partGroup.remove(replayPart); replayPart = null; }
+  if (partMesh) partMesh.visible = !colourMesh;
+  if (colourMesh) colourMesh.visible = true;
+  $('replay').textContent = 'Replay';
+}
+
+function tick() {
+  if (state.replaying && state.shake) {
+    const end = state.shake.frames[state.shake.frames.length - 1].t_s;
+    const t = (performance.now() - replayStart) / 1000 * 2;  // twice real time
+    showFrame(Math.min(t, end));
+    if (t >= end) state.replaying = false;
+  }
+  render();
+  requestAnimationFrame(tick);
+}
+
+// ---- save ----------------------------------------------------------------------------------------
+
+async function save() {
+  const body = state.selected ? { grasp: state.selected.id } : {};
+  const r = await api('POST', '/api/save', body);
+  state.saved = r;
+  $('saved').textContent = `wrote to ${r.dir}:\n` + r.files.map((f) => f.split('/').pop()).join(', ');
+}
+
+// ---- wiring --------------------------------------------------------------------------------------
+
+for (const r of document.querySelectorAll('input[name=colour]'))
+  r.addEventListener('change', () => chooseColour(r.value).catch(() => {}));
+$('side').addEventListener('change', () => chooseHand().catch(() => {}));
+$('size').addEventListener('change', () => chooseHand().catch(() => {}));
+$('plan').addEventListener('click', () => startPlan().catch(() => {}));
+$('cancel').addEventListener('click', () => api('POST', '/api/plan/cancel').catch(() => {}));
+$('shake').addEventListener('click', () => shake().catch(() => {}));
+$('replay').addEventListener('click', () => startReplay());
+$('replay-time').addEventListener('input', () => { state.replaying = false; showFrame(Number($('replay-time').value)); });
+$('save').addEventListener('click', () => save().catch(() => {}));
+
+window.graspsim = {
+  state,
+  // CSS pixel position (page coordinates) of a part-frame point, for tests that click it
+  project(p_P) {
+    const p = partGroup.localToWorld(new THREE.Vector3(...p_P)).project(camera);
+    const rect = renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + (p.x + 1) / 2 * rect.width, y: rect.top + (1 - p.y) / 2 * rect.height };
+  },
+  // whether the part is the first thing a ray through that pixel hits (visible, not hidden)
+  hitsPart(x, y) {
+    const rect = renderer.domElement.getBoundingClientRect();
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(new THREE.Vector2((x - rect.left) / rect.width * 2 - 1, -(y - rect.top) / rect.height * 2 + 1), camera);
+    const hit = ray.intersectObject(colourMesh || partMesh, false)[0];
+    return hit ? partGroup.worldToLocal(hit.point.clone()).toArray() : null;
+  },
+};
+
+resize();
+loadScene().then(() => { state.ready = true; }).catch((e) => { $('message').textContent = String(e); });
+requestAnimationFrame(tick);
