@@ -6,6 +6,7 @@
 #include "planner/serve/serve.h"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <filesystem>
@@ -64,11 +65,19 @@ struct Server::Impl {
   ServeOptions options;
   httplib::Server http;
   bool bound = false;
+  // Stop may come before Run has started listening (httplib's stop does nothing then)
+  std::atomic<bool> stop_requested{false}, run_entered{false}, run_done{false};
 
   Impl(Session& s, const ServeOptions& o) : session(s), options(o) {
     if (options.assets_dir.empty()) options.assets_dir = DefaultAssetsDir();
     const std::string page = (fs::path(options.assets_dir) / "page").string();
     const std::string three = (fs::path(options.assets_dir) / "node_modules" / "three").string();
+    // SO_REUSEADDR (a restart binds at once) but not httplib's default SO_REUSEPORT, with which a
+    // second server on the same port would bind too and share its connections
+    http.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     http.set_payload_max_length(options.max_body_bytes);
     http.set_read_timeout(10, 0);
     http.set_write_timeout(30, 0);
@@ -137,11 +146,19 @@ int Server::Bind() {
 
 void Server::Run() {
   if (!impl_->bound) throw InputError("serve: Bind before Run");
-  impl_->http.listen_after_bind();
+  impl_->run_entered.store(true);
+  if (!impl_->stop_requested.load()) impl_->http.listen_after_bind();
+  impl_->run_done.store(true);
 }
 
 void Server::Stop() {
-  if (impl_->http.is_running()) impl_->http.stop();
+  Impl& m = *impl_;
+  m.stop_requested.store(true);
+  if (!m.run_entered.load()) return;  // Run will not listen
+  // Run is about to listen or listening: wait until it does, then stop it
+  while (!m.http.is_running() && !m.run_done.load())
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  m.http.stop();
 }
 
 void Serve(const ServeOptions& options, const std::atomic<bool>& stop,

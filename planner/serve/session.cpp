@@ -221,7 +221,8 @@ struct Session::Impl {
     json path = json::array();
     for (const Isometry3d& X : scene.assembly_path) path.push_back(PoseJson(X));
     json grips = json::array();
-    for (const hand::Grip& g : app::SceneHand(scene).grips()) grips.push_back(g.name);
+    const hand::HandModel hand = app::SceneHand(scene);
+    for (const hand::Grip& g : hand.grips()) grips.push_back(g.name);
     const sim::Aabb box = sim::Bounds(meshes.part_P);
     const planner::PlanSettings& p = scene.planner;
     return Json({{"name", scene.name},

@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -55,9 +56,12 @@ class Served {
   std::thread thread_;
 };
 
-/// Sends `request` (a whole HTTP request) to 127.0.0.1:port and returns the whole answer.
+/// Sends `request` (a whole HTTP request) to 127.0.0.1:port and returns the answer: its status
+/// line, headers and Content-Length bytes of body (the connection may stay open after it).
 inline std::string RawRequest(int port, const std::string& request) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  timeval timeout{10, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<uint16_t>(port));
@@ -71,10 +75,19 @@ inline std::string RawRequest(int port, const std::string& request) {
     if (n <= 0) break;
     sent += static_cast<std::size_t>(n);
   }
-  ::shutdown(fd, SHUT_WR);
   std::string answer;
   char buffer[4096];
-  for (ssize_t n; (n = ::recv(fd, buffer, sizeof buffer, 0)) > 0;) answer.append(buffer, n);
+  for (ssize_t n; (n = ::recv(fd, buffer, sizeof buffer, 0)) > 0;) {
+    answer.append(buffer, n);
+    const std::size_t end = answer.find("\r\n\r\n");
+    if (end == std::string::npos) continue;
+    std::size_t length = 0;
+    std::string lower = answer.substr(0, end);
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (const std::size_t at = lower.find("\r\ncontent-length:"); at != std::string::npos)
+      length = std::stoul(lower.substr(at + 18));
+    if (answer.size() >= end + 4 + length) break;
+  }
   ::close(fd);
   return answer;
 }

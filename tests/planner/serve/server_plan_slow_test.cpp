@@ -75,7 +75,9 @@ TEST(ServedSession, PlansShakesAndSavesAScenePlanReproduces) {
     const json& row = list["grasps"][k];
     EXPECT_EQ(row["rank"], k + 1);
     EXPECT_TRUE(groups.insert(row["group"].get<int>()).second) << "two rows of one group";
-    if (k > 0) EXPECT_LE(row["epsilon"].get<double>(), list["grasps"][k - 1]["epsilon"].get<double>());
+    if (k > 0) {
+      EXPECT_LE(row["epsilon"].get<double>(), list["grasps"][k - 1]["epsilon"].get<double>());
+    }
   }
   const int best = list["grasps"][0]["id"];
   EXPECT_NEAR(list["grasps"][0]["epsilon"].get<double>(), done["best_epsilon"].get<double>(), 0);

@@ -164,11 +164,17 @@ TEST_F(ServerOnCylinder, AnswersMalformedRequestsWith4xxAndAMessage) {
   const httplib::Result unknown = c.Get("/api/launch_missiles");
   ASSERT_TRUE(unknown);
   EXPECT_EQ(unknown->status, 404);
-  // a request line that is not HTTP, a header without a colon: refused, and the server goes on
-  EXPECT_EQ(StatusOf(RawRequest(served_->port(), "BLAH\r\n\r\n")), 400);
-  EXPECT_EQ(StatusOf(RawRequest(served_->port(),
-                                "GET /api/scene HTTP/1.1\r\nHost: x\r\nContent-Length: -5\r\n\r\n")) / 100,
-            4);
+  // requests httplib itself refuses: not HTTP, an unknown version, a header over its limit, a
+  // NUL in the path, a broken chunked body; each a 400, and the server goes on
+  const std::string close = "Host: x\r\nConnection: close\r\n";
+  for (const std::string& request :
+       {std::string("BLAH\r\nConnection: close\r\n\r\n"), "GET /api/scene HTTP/9.9\r\n" + close + "\r\n",
+        "GET /api/scene HTTP/1.1\r\nX: " + std::string(20000, 'a') + "\r\n" + close + "\r\n",
+        std::string("GET /api/sc\0ene HTTP/1.1\r\n", 26) + close + "\r\n",
+        "POST /api/approach HTTP/1.1\r\nTransfer-Encoding: chunked\r\n" + close + "\r\nzz\r\n"}) {
+    const std::string answer = RawRequest(served_->port(), request);
+    EXPECT_EQ(StatusOf(answer), 400) << request.substr(0, 60);
+  }
   const httplib::Result after = c.Get("/api/plan");
   ASSERT_TRUE(after);
   EXPECT_EQ(after->status, 200);
@@ -204,7 +210,7 @@ TEST_F(ServerOnCylinder, RefusesPathTraversalOutOfItsFolders) {
         "/vendor/three/..%2f..%2fpackage.json", "/../../README.md", "/%2e%2e/package.json",
         "/node_modules/three/package.json", "/..%5c..%5cREADME.md", "/files/cylinder.yaml%00.png"}) {
     const std::string answer =
-        RawRequest(served_->port(), std::string("GET ") + path + " HTTP/1.1\r\nHost: x\r\n\r\n");
+        RawRequest(served_->port(), std::string("GET ") + path + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
     const int status = StatusOf(answer);
     EXPECT_TRUE(status == 404 || status == 400) << path << " -> " << status;
     EXPECT_EQ(answer.find("root:"), std::string::npos) << path;
@@ -216,7 +222,9 @@ TEST_F(ServerOnCylinder, RefusesPathTraversalOutOfItsFolders) {
 TEST(Server, RefusesBodiesOverItsLimitWith413) {
   Served served(testing::kScenes + "cylinder.yaml", "", 1024);
   httplib::Client c = served.Client();
-  const std::string big = "{\"point\": [0, 0, 0.15], \"pad\": \"" + std::string(4096, 'x') + "\"}";
+  // built with append: GCC 12 warns falsely (-Warray-bounds) on the operator+ chain
+  std::string big = "{\"point\": [0, 0, 0.15], \"pad\": \"";
+  big.append(4096, 'x').append("\"}");
   const httplib::Result r = c.Post("/api/approach", big, "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 413);

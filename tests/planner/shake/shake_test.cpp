@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -138,6 +139,42 @@ TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
   EXPECT_GT(t_gravity, 0);
   EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 4.8) + p.ramp_s);
   EXPECT_GE(r.outcome.slip_m, p.slip_m);
+}
+
+TEST(ShakeTest, RecordsThePartsMotionRelativeToThePalmWithoutChangingTheOutcome) {
+  const ShakeParams quiet = FastParams(0.05);
+  ShakeParams recorded = quiet;
+  recorded.record_period_s = 0.05;
+  const ShakeReport a = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), quiet);
+  const ShakeReport b = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), recorded);
+  EXPECT_TRUE(a.trajectory.empty());
+  EXPECT_EQ(a.outcome.verdict, b.outcome.verdict);
+  EXPECT_EQ(a.outcome.slip_m, b.outcome.slip_m);
+  ASSERT_FALSE(b.trajectory.empty());
+  // each phase starts at the grasp (no motion) and its frames are in time order
+  for (std::size_t i = 0; i < b.phases.size(); ++i) {
+    const auto first = std::find_if(b.trajectory.begin(), b.trajectory.end(),
+                                    [&](const ShakeFrame& f) { return f.phase == static_cast<int>(i); });
+    ASSERT_NE(first, b.trajectory.end()) << b.phases[i].name;
+    EXPECT_DOUBLE_EQ(first->t_s, b.phases[i].start_s);
+    EXPECT_TRUE(first->D_W.isApprox(Eigen::Isometry3d::Identity(), 1e-12));
+  }
+  for (std::size_t k = 1; k < b.trajectory.size(); ++k)
+    EXPECT_GE(b.trajectory[k].t_s, b.trajectory[k - 1].t_s);
+  // the phase +y falls: its last frame is the fall, the box moved more than the slip limit along
+  // palm +y (the palm is the world frame here), and gravity pointed that way
+  const ShakePhase& fell = b.phases[2];
+  ASSERT_TRUE(fell.fell_at_s);
+  const ShakeFrame* last = nullptr;
+  for (const ShakeFrame& f : b.trajectory)
+    if (f.phase == 2) last = &f;
+  ASSERT_NE(last, nullptr);
+  EXPECT_DOUBLE_EQ(last->t_s, *fell.fell_at_s);
+  EXPECT_GT(last->D_W.translation().y(), recorded.slip_m);
+  EXPECT_GT(last->gravity_W.y(), 0);
+  // about one frame per period (plus each phase's first and last)
+  const double timeline = b.phases.back().start_s + recorded.settle_s + recorded.oscillation_s;
+  EXPECT_LE(b.trajectory.size(), timeline / recorded.record_period_s + 2 * b.phases.size());
 }
 
 TEST(ShakeTest, GraspWhoseFingersAreOpenedFalls) {

@@ -155,7 +155,10 @@ async function loadScene() {
   $('size').value = info.hand.size;
   if (info.planner.time_s) $('time-budget').value = info.planner.time_s;
   await loadGrips(info.grip);
-  if (info.approach) showApproach(info.approach);
+  if (info.approach) {
+    showApproach(info.approach);
+    showStartHand().catch(() => {});
+  }
   const status = info.plan;
   state.plan = status;
 }
@@ -179,6 +182,7 @@ async function chooseGrip(name) {
   const r = await api('POST', '/api/grip', { name });
   state.grip = r.grip;
   for (const d of document.querySelectorAll('.grip')) d.classList.toggle('selected', d.dataset.name === r.grip);
+  if (state.approach) showStartHand().catch(() => {});
 }
 
 async function chooseHand() {
@@ -188,6 +192,7 @@ async function chooseHand() {
   state.side = r.hand.side;
   state.size = r.hand.size;
   await loadGrips(state.grip);
+  if (state.approach) showStartHand().catch(() => {});
 }
 
 // ---- colouring -----------------------------------------------------------------------------------
@@ -246,6 +251,20 @@ async function setApproach(point) {
   const tilt = [Number($('tilt-a').value), Number($('tilt-b').value)];
   const r = await api('POST', '/api/approach', { point, tilt_deg: tilt });
   showApproach(r.approach);
+  showStartHand().catch(() => {});
+}
+
+// the open hand where the planner starts its approach (see-through)
+const ghostSkin = new THREE.MeshStandardMaterial({ color: 0xe3b799, transparent: true, opacity: 0.35,
+                                                   depthWrite: false });
+async function showStartHand() {
+  if (!state.grip) return;
+  const h = await api('GET', '/api/hand/start');
+  const old = approachGroup.getObjectByName('start-hand');
+  if (old) { approachGroup.remove(old); old.geometry.dispose(); }
+  const m = new THREE.Mesh(geometry(h.hand), ghostSkin);
+  m.name = 'start-hand';
+  approachGroup.add(m);
 }
 
 function pickPart(event) {
@@ -389,7 +408,7 @@ function showFrame(t) {
   partMesh.visible = false;
   if (colourMesh) colourMesh.visible = false;
   const phase = state.shake.phases[f.phase];
-  $('shake-status').firstChild && ($('replay-time').value = t);
+  $('replay-time').value = t;
   state.replayFrame = k;
   $('replay').textContent = `Replay (${phase.name} ${t.toFixed(2)} s)`;
 }
