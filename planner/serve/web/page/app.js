@@ -141,7 +141,7 @@ async function loadScene() {
   scale = lo.distanceTo(hi);
   const centre = partGroup.localToWorld(lo.clone().add(hi).multiplyScalar(0.5));
   controls.target.copy(centre);
-  camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.3));
+  camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.9));
   camera.near = scale / 100;
   camera.far = scale * 100;
   camera.updateProjectionMatrix();
@@ -240,8 +240,7 @@ function showApproach(a) {
                              new THREE.MeshStandardMaterial({ color: 0xd42020 }));
   dot.position.set(...a.snapped);
   approachGroup.add(dot);
-  const u = info.units === 'mm' ? 1000 : info.units === 'cm' ? 100 : info.units === 'inch' ? 1 / 0.0254 : 1;
-  $('approach-point').textContent = `point (${a.snapped.map((v) => (v * u).toFixed(1)).join(', ')}) ${info.units}, ` +
+  $('approach-point').textContent = `point (${a.snapped.map((v) => (v * 1000).toFixed(1)).join(', ')}) mm, ` +
     `tilt ${a.tilt_deg.map((v) => v.toFixed(0)).join(', ')} deg`;
   $('tilt-a').value = a.tilt_deg[0]; $('tilt-a-out').textContent = a.tilt_deg[0].toFixed(0);
   $('tilt-b').value = a.tilt_deg[1]; $('tilt-b-out').textContent = a.tilt_deg[1].toFixed(0);
@@ -250,6 +249,9 @@ function showApproach(a) {
 async function setApproach(point) {
   const tilt = [Number($('tilt-a').value), Number($('tilt-b').value)];
   const r = await api('POST', '/api/approach', { point, tilt_deg: tilt });
+  clear(handGroup);  // a new approach: the grasp shown no longer belongs to it
+  state.selected = null;
+  stopReplay();
   showApproach(r.approach);
   showStartHand().catch(() => {});
 }
@@ -264,6 +266,7 @@ async function showStartHand() {
   if (old) { approachGroup.remove(old); old.geometry.dispose(); }
   const m = new THREE.Mesh(geometry(h.hand), ghostSkin);
   m.name = 'start-hand';
+  m.visible = !state.selected;
   approachGroup.add(m);
 }
 
@@ -344,6 +347,8 @@ async function showGrasp(id) {
   const [g, h] = await Promise.all([api('GET', `/api/grasps/${id}`), api('GET', `/api/grasps/${id}/hand`)]);
   state.selected = g;
   state.shake = null;
+  const ghost = approachGroup.getObjectByName('start-hand');
+  if (ghost) ghost.visible = false;  // the grasp's hand replaces the start pose
   clear(handGroup);
   handGroup.add(new THREE.Mesh(geometry(h.hand), skinMaterial));
   const cone = Math.atan(g.mu);
