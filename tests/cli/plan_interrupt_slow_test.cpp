@@ -16,41 +16,16 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli/cli_run.h"
+
 namespace graspsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kScenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// starts graspsim with args (stdout and stderr to log), returns its pid
-pid_t Start(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string binary = GRASPSIM_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(99);
-    ::execv(binary.c_str(), argv.data());
-    _exit(98);
-  }
-  return pid;
-}
-
-int ExitCode(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+using testing::ExitCode;
+using testing::Slurp;
 
 TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterruptedBytes) {
   const fs::path dir = fs::temp_directory_path() / "graspsim_plan_interrupt_test";
@@ -64,7 +39,7 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   std::vector<std::string> cut_args = common;
   for (const char* a : {"--threads", "2", "-o"}) cut_args.push_back(a);
   cut_args.push_back((dir / "cut").string());
-  const pid_t pid = Start(cut_args, (dir / "cut.log").string());
+  const pid_t pid = testing::StartGraspsim(cut_args, (dir / "cut.log").string());
   std::this_thread::sleep_for(std::chrono::seconds(6));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   ASSERT_EQ(ExitCode(pid), 130) << Slurp((dir / "cut.log").string());

@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli/cli_run.h"
+
 namespace graspsim::cli {
 namespace {
 
@@ -24,28 +26,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 const std::string kScenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
 
-std::string Slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-pid_t Start(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string binary = GRASPSIM_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(99);
-    ::execv(binary.c_str(), argv.data());
-    _exit(98);
-  }
-  return pid;
-}
+using testing::Slurp;
+using testing::StartGraspsim;
 
 // the port graspsim serve printed (0 after 60 s without it)
 int WaitForPort(const std::string& log) {
@@ -92,7 +74,7 @@ TEST_P(ServeSignal, StopsARunningPlanAndExitsZeroWithTheSavedFilesWhole) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string log = (dir / "serve.log").string();
-  const pid_t pid = Start({"serve", kScenes + "cylinder.yaml", "--port", "0", "--threads", "2", "-o",
+  const pid_t pid = StartGraspsim({"serve", kScenes + "cylinder.yaml", "--port", "0", "--threads", "2", "-o",
                            (dir / "out").string()},
                           log);
   const int port = WaitForPort(log);
@@ -136,7 +118,7 @@ TEST(ServeCommand, RefusesABadSceneWithExitCode2AndAMessage) {
   const fs::path dir = fs::temp_directory_path() / "graspsim_serve_bad_scene";
   fs::create_directories(dir);
   const std::string log = (dir / "serve.log").string();
-  const pid_t pid = Start({"serve", (dir / "missing.yaml").string(), "--port", "0"}, log);
+  const pid_t pid = StartGraspsim({"serve", (dir / "missing.yaml").string(), "--port", "0"}, log);
   EXPECT_EQ(WaitForExit(pid, 30), 2);
   EXPECT_NE(Slurp(log).find("missing.yaml"), std::string::npos) << Slurp(log);
   fs::remove_all(dir);

@@ -117,6 +117,7 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       await page.locator('#plan').click();
       await page.waitForFunction(() => window.graspsim.state.plan.state === 'running' &&
                                        window.graspsim.state.plan.samples > 0, null, { timeout: 30000 });
+      await page.locator('#plan-status').scrollIntoViewIfNeeded();
       await shot(page, 'planning');
       await page.waitForFunction(() => window.graspsim.state.plan.state !== 'running' &&
                                        window.graspsim.state.grasps.length > 0, null, { timeout: 120000 });
@@ -146,6 +147,7 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       assert.ok(s.shake.frames.length > 30);
       assert.equal(s.shake.outcome.verdict, (await page.locator('#shake-status span').textContent()));
       await page.waitForFunction(() => window.graspsim.state.replayFrame > 10, null, { timeout: 30000 });
+      await page.locator('#shake-status').scrollIntoViewIfNeeded();
       await shot(page, 'shake_replay');
       console.log(`shake: ${s.shake.outcome.verdict}`);
     });

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tests/planner/serve/serve_test_client.h"
+#include "sim/atomic_file.h"
 #include "sim/error.h"
 
 namespace graspsim::serve {
@@ -18,13 +19,6 @@ using testing::JsonOf;
 using testing::RawRequest;
 using testing::Served;
 using testing::StatusOf;
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class ServerOnCylinder : public ::testing::Test {
  protected:
@@ -197,11 +191,11 @@ TEST_F(ServerOnCylinder, ServesThePageThreeJsAndTheSceneFolder) {
   const httplib::Result scene = c.Get("/files/cylinder.yaml");
   ASSERT_TRUE(scene);
   EXPECT_EQ(scene->status, 200);
-  EXPECT_EQ(scene->body, Slurp(testing::kScenes + "cylinder.yaml"));
+  EXPECT_EQ(scene->body, sim::ReadWholeFile(testing::kScenes + "cylinder.yaml"));
 }
 
 TEST_F(ServerOnCylinder, RefusesPathTraversalOutOfItsFolders) {
-  const std::string readme = Slurp(std::string(GRASPSIM_SOURCE_DIR) + "/README.md");
+  const std::string readme = sim::ReadWholeFile(std::string(GRASPSIM_SOURCE_DIR) + "/README.md");
   ASSERT_FALSE(readme.empty());
   for (const char* path :
        {"/files/../README.md", "/files/%2e%2e/README.md", "/files/meshes/../../README.md",
