@@ -32,6 +32,13 @@ planner::ShakePart ScenePart(const planner::SceneSpec& scene, const SceneMeshes&
                                     scene.part.p_PCm, scene.shake.params.part_density);
 }
 
+// the shake test holds the part with one hand: a two-hand grasp is refused
+void RequireOneHand(const planner::SceneSpec& scene, const planner::GraspResult& g) {
+  if (g.pair)
+    throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
+                     "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
+}
+
 // the scene's shake parameters with the grasp's friction
 planner::ShakeParams GraspShakeParams(const planner::SceneSpec& scene,
                                       const planner::GraspResult& grasp) {
@@ -62,6 +69,7 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
     planner::GraspResult& g = grasps[i];
     if (!g.usable()) continue;
+    RequireOneHand(scene, g);
     g.shake = planner::ShakeTest(hand, g, part, GraspShakeParams(scene, g));
     shaken.push_back(static_cast<int>(i));
   }
@@ -71,6 +79,7 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
 planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                                       const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                                       const planner::GraspResult& grasp, double record_period_s) {
+  RequireOneHand(scene, grasp);
   planner::ShakeParams params = GraspShakeParams(scene, grasp);
   params.record_period_s = record_period_s;
   return planner::ShakeTestReport(hand, grasp, ScenePart(scene, meshes, X_WP), params);

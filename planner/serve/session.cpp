@@ -526,7 +526,9 @@ struct Session::Impl {
   }
 
   Response Grasp(int id) {
-    const auto [plan, g] = FindGrasp(id);
+    const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
+    const std::shared_ptr<app::PlannedScene>& plan = found.first;
+    const planner::GraspResult& g = found.second;
     const Isometry3d X_PW = plan->request.X_WP.inverse(Eigen::Isometry);
     json contacts = json::array();
     for (const planner::Contact& k : g.contacts)
@@ -545,20 +547,26 @@ struct Session::Impl {
   }
 
   Response GraspHand(int id) {
-    const auto [plan, g] = FindGrasp(id);
+    const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
+    const std::shared_ptr<app::PlannedScene>& plan = found.first;
+    const planner::GraspResult& g = found.second;
     const Isometry3d X_PH = plan->request.X_WP.inverse(Eigen::Isometry) * g.X_WH();
     return Json({{"hand", MeshJson(HandSurface(plan->hand, g.joints, X_PH))}});
   }
 
   Response GraspImage(int id) {
-    const auto [plan, g] = FindGrasp(id);
+    const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
+    const std::shared_ptr<app::PlannedScene>& plan = found.first;
+    const planner::GraspResult& g = found.second;
     return Png(PngBytes(app::RenderSceneGrasp(plan->scene, meshes, g, "", 800, 600, 2)));
   }
 
   Response Shake(int id) {
     std::unique_lock<std::mutex> one(shake_mutex, std::try_to_lock);
     if (!one.owns_lock()) throw ApiError(409, "a shake is running (one at a time)");
-    const auto [plan, g] = FindGrasp(id);
+    const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
+    const std::shared_ptr<app::PlannedScene>& plan = found.first;
+    const planner::GraspResult& g = found.second;
     if (!g.usable()) throw ApiError(422, "grasp " + std::to_string(id) + " is not usable (" + g.rejection + ")");
     planner::ShakeReport report;
     app::WithThreads(threads, [&] {

@@ -2,6 +2,9 @@
 // A session and its server on a free loopback port for the serve tests, and raw HTTP requests
 // (bytes as written, so a test controls every character of the request line).
 
+// serve.h (Eigen) before httplib.h, whose <resolv.h> defines a `_res` macro Eigen's names clash with
+#include "planner/serve/serve.h"
+
 #include <arpa/inet.h>
 #include <httplib.h>
 #include <netinet/in.h>
@@ -13,8 +16,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include "planner/serve/serve.h"
 
 namespace graspsim::serve::testing {
 
