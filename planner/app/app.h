@@ -201,8 +201,10 @@ std::optional<std::string> MeshScaleWarning(const MeshCheck& check, double hand_
 std::vector<std::string> PlanWarnings(const planner::SceneSpec& scene, const SceneMeshes& meshes);
 
 /// Draws one planned grasp of the scene as the plan's pictures do (planner::RenderGrasp: part,
-/// see-through obstacles, the hand at the grasp, contacts and friction cones). view, size and
-/// supersample as RenderScene. Throws InputError as ScenePlanRequest or for an unknown view.
+/// see-through obstacles, the hand at the grasp, contacts and friction cones, a rejected grasp
+/// labelled with its reason). view: empty = the scene's grasp pictures (render.grasp_view best:
+/// a view chosen for the grasp), a view name = that fixed view; size and supersample as
+/// RenderScene. Throws InputError as ScenePlanRequest or for an unknown view.
 sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                             const planner::GraspResult& grasp, const std::string& view = "",
                             int width = 0, int height = 0, int supersample = 0);
@@ -233,6 +235,14 @@ planner::ShakePart SceneShakePart(const planner::SceneSpec& scene, const SceneMe
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top, int threads);
+
+/// The shake test of one grasp as ShakeGrasps runs it (the scene's part mass and shake settings,
+/// the grasp's friction), with its phases and, when record_period_s > 0, the part's motion
+/// relative to the palm about every record_period_s (for a replay). Throws InputError as
+/// planner::ShakeTestReport.
+planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                      const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
+                                      const planner::GraspResult& grasp, double record_period_s);
 
 /// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,
 /// everything else in the file unchanged).

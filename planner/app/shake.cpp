@@ -26,6 +26,21 @@ std::string ResolveScene(const std::string& recorded, const std::string& grasps_
   throw InputError(grasps_path + ": scene '" + recorded + "' not found: give --scene");
 }
 
+// the shake test holds the part with one hand: a two-hand grasp is refused
+void RequireOneHand(const planner::SceneSpec& scene, const planner::GraspResult& g) {
+  if (g.pair)
+    throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
+                     "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
+}
+
+// the scene's shake parameters with the grasp's friction
+planner::ShakeParams GraspShakeParams(const planner::SceneSpec& scene,
+                                      const planner::GraspResult& grasp) {
+  planner::ShakeParams params = scene.shake.params;
+  params.mu = grasp.quality.mu;
+  return params;
+}
+
 }  // namespace
 
 PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path) {
@@ -54,17 +69,14 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
     const planner::GraspResult& g = grasps[i];
     if (!g.usable()) continue;
-    if (g.pair)
-      throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
-                       "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
+    RequireOneHand(scene, g);
     shaken.push_back(static_cast<int>(i));
   }
   // the test's mu is each grasp's own: one parallel batch per distinct mu
   std::map<double, std::vector<int>> by_mu;
   for (int i : shaken) by_mu[grasps[i].quality.mu].push_back(i);
   for (const auto& [mu, indices] : by_mu) {
-    planner::ShakeParams params = scene.shake.params;
-    params.mu = mu;
+    const planner::ShakeParams params = GraspShakeParams(scene, grasps[indices.front()]);
     std::vector<planner::GraspResult> batch;
     for (int i : indices) batch.push_back(grasps[i]);
     const std::vector<planner::ShakeReport> reports =
@@ -72,6 +84,15 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
     for (std::size_t k = 0; k < indices.size(); ++k) grasps[indices[k]].shake = reports[k].outcome;
   }
   return shaken;
+}
+
+planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
+                                      const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
+                                      const planner::GraspResult& grasp, double record_period_s) {
+  RequireOneHand(scene, grasp);
+  planner::ShakeParams params = GraspShakeParams(scene, grasp);
+  params.record_period_s = record_period_s;
+  return planner::ShakeTestReport(hand, grasp, SceneShakePart(scene, meshes, X_WP), params);
 }
 
 void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {
