@@ -82,7 +82,11 @@ TEST(RunBatch, RerunSkipsFinishedJobsAndRedoesAMissingOneWithTheSameTable) {
   EXPECT_EQ(redo.ran, 1);
   EXPECT_EQ(redo.skipped, 2);
   EXPECT_EQ(sim::ReadWholeFile(out + "/jobs/" + first.rows[0].id + "/grasps.json"), json);
-  EXPECT_EQ(JobTableJson(redo.rows).size(), JobTableJson(first.rows).size());
+  // the same table but for the jobs' times (the redone job's differs)
+  std::vector<JobRow> redo_rows = redo.rows, first_rows = first.rows;
+  for (JobRow& r : redo_rows) r.seconds = 0;
+  for (JobRow& r : first_rows) r.seconds = 0;
+  EXPECT_EQ(JobTableJson(redo_rows), JobTableJson(first_rows));
   for (std::size_t i = 0; i < first.rows.size(); ++i) {
     EXPECT_EQ(redo.rows[i].status, first.rows[i].status);
     EXPECT_EQ(redo.rows[i].best_epsilon, first.rows[i].best_epsilon);
