@@ -1,17 +1,27 @@
 #include "planner/serve/hand_surface.h"
 
-#include "hand/hand_skin.h"
+#include <variant>
+
+#include "hand/kinematics.h"
+#include "sim/shape_tessellation.h"
 
 namespace graspsim::serve {
 
 sim::TriangleMesh HandSurface(const hand::HandModel& hand, const Eigen::VectorXd& q,
                               const Eigen::Isometry3d& X_FH) {
-  // the skin the pictures draw (hand::HandSkin), on a 2.5 mm grid instead of their 1.5 mm: about
-  // a fifth of the triangles, so the page gets a hand in a few hundred kB of JSON
-  hand::SkinParams params;
-  params.cell_m = 0.0025;
-  params.offset_m = 0.0008;  // above the coarser grid's meshing error (cell^2 / link radius)
-  return hand::HandSkin(hand, X_FH, q, params);
+  sim::TriangleMesh out;
+  const std::vector<Eigen::Isometry3d> X_FL = hand::LinkPoses(hand, X_FH, q);
+  for (const hand::PlacedShape& placed : hand::ShapePoses(hand, X_FL)) {
+    const sim::ConvexShape& shape = hand.links()[placed.link].shapes[placed.shape].shape;
+    const sim::TriangleMesh piece = std::holds_alternative<sim::Capsule>(shape)
+                                        ? sim::TessellateCapsule(std::get<sim::Capsule>(shape), 20)
+                                        : sim::TessellateRss(std::get<sim::Rss>(shape), 20);
+    const int base = out.num_vertices();
+    for (const Eigen::Vector3d& v : piece.vertices) out.vertices.push_back(placed.X_WS * v);
+    for (const Eigen::Vector3i& t : piece.triangles)
+      out.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  }
+  return out;
 }
 
 }  // namespace graspsim::serve

@@ -9,8 +9,8 @@
 namespace graspsim::serve {
 
 /// The surface of `hand` at joint angles q with its palm at X_FH (any frame F), as one mesh in
-/// F: its smooth skin (hand::HandSkin, as the pictures draw it; collision stays on the link
-/// shapes). Throws InputError if q.size() != hand.num_dofs().
+/// F: today its link shapes (capsules, slabs) tessellated, the shapes collision uses. Throws
+/// InputError if q.size() != hand.num_dofs().
 sim::TriangleMesh HandSurface(const hand::HandModel& hand, const Eigen::VectorXd& q,
                               const Eigen::Isometry3d& X_FH);
 
