@@ -25,6 +25,13 @@ namespace fs = std::filesystem;
 const fs::path kInvalid = "/usr/share/assimp/models/invalid";
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GRASPSIM_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define GRASPSIM_TEST_SANITIZED 1
+#endif
+#endif
+#if defined(GRASPSIM_TEST_SANITIZED)  // g++ and clang say so differently
 constexpr bool kLimitAddressSpace = false;
 #else
 constexpr bool kLimitAddressSpace = true;
