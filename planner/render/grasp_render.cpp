@@ -382,8 +382,11 @@ std::string RejectionSummary(const std::vector<GraspResult>& ranked,
     total += n;
   }
   std::sort(order.begin(), order.end());
-  std::string text = "no usable grasp: " + std::to_string(total) + " samples rejected";
-  for (const auto& [n, reason] : order) text += "\n" + std::to_string(-n) + " x " + reason;
+  // built with appends: GCC 12 misreports `"literal" + std::string&&` (-Wrestrict)
+  std::string text = "no usable grasp: ";
+  text.append(std::to_string(total)).append(" samples rejected");
+  for (const auto& [n, reason] : order)
+    text.append("\n").append(std::to_string(-n)).append(" x ").append(reason);
   return text;
 }
 

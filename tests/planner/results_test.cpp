@@ -291,7 +291,9 @@ TEST(RejectionTally, KeepsTheLowestIdsPerReasonWhateverTheOrderOfArrival) {
   std::vector<GraspResult> g(10);
   for (int i = 0; i < 10; ++i) {
     g[i].id = i;
-    g[i].rejection = i % 2 ? "no contact" : "collides with obstacle wall at path pose " + std::to_string(i);
+    // (appended: GCC 12 misreports `"literal" + std::string&&` as -Wrestrict)
+    g[i].rejection = "no contact";
+    if (i % 2 == 0) g[i].rejection = std::string("collides with obstacle wall at path pose ").append(std::to_string(i));
     g[i].force_closure = i % 2 == 0;
   }
   std::vector<std::vector<int>> kept;
