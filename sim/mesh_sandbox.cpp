@@ -19,16 +19,7 @@
 
 #include "sim/error.h"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRASPSIM_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define GRASPSIM_SANITIZED 1
-#endif
-#endif
-#ifndef GRASPSIM_SANITIZED
-#define GRASPSIM_SANITIZED 0
-#endif
+#include "sim/sanitizers.h"
 
 namespace graspsim::sim {
 namespace {

@@ -17,18 +17,12 @@
 
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
+#include "sim/sanitizers.h"
 #include "sim/shape_tessellation.h"
 
 // Mesa's OSMesa (22.3) never frees the framebuffer it makes on OSMesaMakeCurrent (about 200
 // bytes per context, also after OSMesaDestroyContext); keep LeakSanitizer runs about our code.
-#if defined(__SANITIZE_ADDRESS__)
-#define GRASPSIM_RENDERER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)  // clang's way of saying it
-#define GRASPSIM_RENDERER_ASAN 1
-#endif
-#endif
-#if defined(GRASPSIM_RENDERER_ASAN)
+#if GRASPSIM_UNDER_ASAN
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
 #endif
 

@@ -17,6 +17,7 @@
 #include "sim/error.h"
 #include "sim/mesh_io.h"
 #include "tests/sim/test_support.h"
+#include "sim/sanitizers.h"
 
 namespace graspsim::sim {
 namespace {
@@ -24,18 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kInvalid = "/usr/share/assimp/models/invalid";
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRASPSIM_TEST_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define GRASPSIM_TEST_SANITIZED 1
-#endif
-#endif
-#if defined(GRASPSIM_TEST_SANITIZED)  // g++ and clang say so differently
-constexpr bool kLimitAddressSpace = false;
-#else
-constexpr bool kLimitAddressSpace = true;
-#endif
+constexpr bool kLimitAddressSpace = !GRASPSIM_SANITIZED;  // sim/sanitizers.h
 
 // What a load in a child process came to: "refused: <message>", "loaded", "other: <what>", or
 // "killed by signal N" (the alarm, or the memory limit's std::bad_alloc escaping as abort).

@@ -9,19 +9,9 @@
 #include "sim/error.h"
 #include "tests/sim/mesh_test_shapes.h"
 #include "tests/sim/test_support.h"
+#include "sim/sanitizers.h"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define GRASPSIM_TEST_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define GRASPSIM_TEST_SANITIZED 1
-#endif
-#endif
-#if defined(GRASPSIM_TEST_SANITIZED)  // g++ and clang say so differently
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = GRASPSIM_SANITIZED;  // sim/sanitizers.h
 
 namespace graspsim::sim {
 namespace {
