@@ -7,6 +7,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+# the sanitizer tree runs only the fast tests (ctest -LE slow): it need not build the slow ones
+option(GRASPSIM_SLOW_TESTS "Build the tests labelled slow (whole plans, the browser page, Slurm)" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # GRASPSIM_FUZZ=ON (clang only) builds tests/fuzz's libFuzzer targets, with every library
 # instrumented for libFuzzer, ASan and UBSan. scripts/build asan turns it on with clang, so one
@@ -33,10 +35,25 @@ find_program(GRASPSIM_CCACHE ccache)
 if(GRASPSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASPSIM_CCACHE})
 endif()
+# lld, when installed (scripts/setup installs it), links the test programs several times faster
+# than GNU ld, most of all the sanitizer trees' with their debug information
+find_program(GRASPSIM_LLD ld.lld)
+if(GRASPSIM_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+# the sanitizer trees' reports need file:line only: clang's line tables cost far less build time
+# than full debug information
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(GRASPSIM_SANITIZER_DEBUG -gline-tables-only)
+else()
+  set(GRASPSIM_SANITIZER_DEBUG -g1)
+endif()
 if(GRASPSIM_SANITIZE)
   # -O1: ASan's recommended level (at -O0 the Eigen-heavy tests run several times slower, for no
-  # extra findings); assertions stay on (a Debug build, NDEBUG unset)
-  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # extra findings); assertions stay on (a Debug build, NDEBUG unset); line tables only
+  string(REPLACE "-g" "" CMAKE_CXX_FLAGS_DEBUG "${CMAKE_CXX_FLAGS_DEBUG}")
+  add_compile_options(-O1 ${GRASPSIM_SANITIZER_DEBUG} -fsanitize=address,undefined
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -44,7 +61,7 @@ if(GRASPSIM_TSAN)
   if(GRASPSIM_SANITIZE OR GRASPSIM_FUZZ)
     message(FATAL_ERROR "GRASPSIM_TSAN cannot be combined with GRASPSIM_SANITIZE or GRASPSIM_FUZZ")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_compile_options(-O1 -fsanitize=thread -fno-omit-frame-pointer ${GRASPSIM_SANITIZER_DEBUG})
   # sim/parallel.h runs its workers on std::threads (TSan cannot see into the uninstrumented libtbb)
   add_compile_definitions(GRASPSIM_TSAN)
   add_link_options(-fsanitize=thread)
@@ -57,7 +74,7 @@ if(GRASPSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
   if(NOT GRASPSIM_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                        -fno-sanitize-recover=undefined -g)
+                        -fno-sanitize-recover=undefined ${GRASPSIM_SANITIZER_DEBUG})
     add_link_options(-fsanitize=address,undefined)
   endif()
 endif()

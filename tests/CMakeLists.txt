@@ -27,7 +27,7 @@ function(graspsim_tests folder name)
     endif()
   endforeach()
   foreach(kind fast slow)
-    if(NOT ${kind})
+    if(NOT ${kind} OR (kind STREQUAL "slow" AND NOT GRASPSIM_SLOW_TESTS))
       continue()
     endif()
     set(target ${name})
@@ -56,6 +56,9 @@ graspsim_tests(planner/app app_tests graspsim::app TBB::tbb nlohmann_json::nlohm
 graspsim_tests(planner/serve serve_tests graspsim::serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 foreach(target cli_tests cli_tests_slow)
+  if(NOT TARGET ${target})
+    continue()
+  endif()
   target_compile_definitions(${target} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
   add_dependencies(${target} graspsim)
 endforeach()
@@ -63,6 +66,9 @@ endforeach()
 # The serve page in Debian's chromium, headless: node's test runner with playwright-core (both
 # from scripts/setup: node from Debian, playwright-core from planner/serve/web/package-lock.json).
 # Labelled browser (and slow: the sanitizer run skips it, it drives the Release program).
+if(NOT GRASPSIM_SLOW_TESTS)
+  return()
+endif()
 find_program(GRASPSIM_NODE node REQUIRED)
 add_test(NAME serve_page_browser
   COMMAND ${GRASPSIM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/planner/serve/page_test.mjs)

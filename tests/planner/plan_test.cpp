@@ -300,6 +300,9 @@ TEST(Plan, ResumedFromItsWrittenFileAfterACancelGivesTheUninterruptedBytes) {
   r.obstacles.push_back({"wall", Box(0.005, 0.2, 0.2, Vector3d(0.07, 0, 0.05)), Isometry3d::Identity()});
   r.settings.grasps = 400;
   r.settings.threads = 2;
+  // rounds of 50 samples: a cancel set by the progress callback (at the latest by its last call
+  // of round 0) stops the next round before its first sample, however fast the samples run
+  r.settings.diagnose_after = 50;
   const PlanResult full = Plan(r, hand);
   const std::string expected = GraspsJson(InfoOf(r, full), full.summary, full.grasps);
 
