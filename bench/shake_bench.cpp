@@ -136,7 +136,7 @@ std::vector<StudyCase> StudyCases(const std::string& only) {
     graspsim::planner::SceneSpec scene = graspsim::planner::LoadScene(
         std::string(GRASPSIM_SOURCE_DIR) + "/scenes/" + scene_name + ".yaml");
     const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
-    StudyCase c{std::string(scene_name) + " (" + scene.grip + ")", app::SceneHand(scene)};
+    StudyCase c{std::string(scene_name) + " (" + scene.grip + ")", app::SceneHand(scene), {}, {}, {}};
     c.request = app::ScenePlanRequest(scene, meshes, c.hand);
     c.part = app::SceneShakePart(scene, meshes, c.request.X_WP);
     c.params = scene.shake.params;
@@ -159,7 +159,7 @@ std::vector<StudyCase> StudyCases(const std::string& only) {
   };
   for (const Generated& g : generated) {
     if (!want(g.name)) continue;
-    StudyCase c{std::string(g.name) + " (" + g.grip + ")", Hand()};
+    StudyCase c{std::string(g.name) + " (" + g.grip + ")", Hand(), {}, {}, {}};
     c.request = t::ConcaveRequest(g.mesh, g.grip, g.point_W, g.direction_W, g.mass, 200);
     c.part = graspsim::planner::ShakePartFromMesh(c.request.part_mesh_P, c.request.X_WP,
                                                   c.request.mass, c.request.p_PCm, 1000);

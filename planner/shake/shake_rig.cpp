@@ -21,6 +21,8 @@ constexpr double kHullMargin = 0.0005;
 constexpr double kRigidRange = 0.15;
 // A joint drive reaches its torque cap this far (rad) from the grasped angle.
 constexpr double kHoldSpan = 0.5;
+// The squeeze may take at most this share of a joint's torque cap.
+constexpr double kSqueezeCapShare = 0.7;
 // Time constant of the joint drives (s).
 constexpr double kDriveTime = 0.02;
 
@@ -126,9 +128,37 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   const double load = p.gravity + p.amplitude;
   rig.squeeze_n = std::max(p.min_grip_force_n,
                            p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
+  // a force-closure grasp resists any load wrench of norm <= epsilon with a total normal force
+  // of at most 1 (Ferrari & Canny 1992): the load at the centre of mass needs up to |F| /
+  // epsilon, which is more than |F| / mu when the contacts are far from the centre of mass and
+  // must hold its moment (as people raise their grip force with the load's torque: Kinoshita et
+  // al. 1997, J Neurophysiol 78:1619)
+  if (grasp.epsilon > 0)
+    rig.squeeze_n = std::max(rig.squeeze_n, p.grip_safety * part.mass * load / grasp.epsilon);
   std::vector<Vector3d> force(grasp.links.size());
   for (std::size_t i = 0; i < grasp.links.size(); ++i)
     force[i] = rig.squeeze_n / normal_sum * grasp.links[i].f_W;
+  // the torque of the squeeze about the joint of link l (J^T f over the contacts distal to it)
+  const auto squeeze_torque = [&](int l) {
+    const Vector3d o = grasp.X_WL[l].translation();
+    const Vector3d e = grasp.X_WL[l].linear() * hand.dofs()[hand.links()[l].parent_dof].axis_J.normalized();
+    double tau = 0;
+    for (std::size_t i = 0; i < grasp.links.size(); ++i)
+      if (IsAncestorOrSelf(hand, l, grasp.links[i].link))
+        tau += (grasp.links[i].p_W - o).cross(force[i]).dot(e);
+    return tau;
+  };
+  // the squeeze scaled as a whole so that no joint needs more than kSqueezeCapShare of its cap:
+  // clamping joints one by one would unbalance it (the hand would push the part away), and the
+  // stiffness term keeps the rest of the cap to hold the load
+  double fit = 1;
+  for (int l = 1; l < n; ++l) {
+    if (owner[l] != l) continue;
+    const double cap = JointTorqueLimit(hand.dofs()[hand.links()[l].parent_dof].joint, p);
+    const double tau = std::abs(squeeze_torque(l));
+    if (tau > 0 && cap > 0) fit = std::min(fit, kSqueezeCapShare * cap / tau);
+  }
+  rig.squeeze_n *= fit;
 
   // shapes of every body in its frame: the part's principal frame for the palm, the link frame
   // at the grasped pose for the others
@@ -167,16 +197,11 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
                                      : BoxInertia(shapes[l], mass[l]);
     // at the grasped angle the drive presses with the squeeze torque (so the fingers press the
     // balanced forces); away from it, it pulls back with stiffness; never beyond the joint's cap
-    const Vector3d o = grasp.X_WL[l].translation();
-    const Vector3d e = grasp.X_WL[l].linear() * al.axis_L;
-    double tau = 0;
-    for (std::size_t i = 0; i < grasp.links.size(); ++i)
-      if (IsAncestorOrSelf(hand, l, grasp.links[i].link))
-        tau += (grasp.links[i].p_W - o).cross(force[i]).dot(e);
+    const double tau = squeeze_torque(l);
     const double cap = JointTorqueLimit(dof.joint, p);
     sim::JointAxis::Drive d;
     d.target = 0;
-    d.feedforward = std::clamp(tau, -cap, cap);
+    d.feedforward = std::clamp(fit * tau, -cap, cap);
     d.stiffness = cap / kHoldSpan;
     d.max_effort = cap;
     d.time_constant_s = kDriveTime;

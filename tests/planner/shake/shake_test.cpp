@@ -115,8 +115,8 @@ TEST(ShakeTest, BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections) {
 }
 
 TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
-  // the squeeze 1.4 m (g + a) / mu = 207 N is capped by the joints: 1 N m / 40 mm = 25 N per
-  // pad, so friction carries at most 2 mu 25 N = 2.5 N of the weight m g = 4.9 N
+  // the squeeze 1.4 m (g + a) / mu = 207 N is capped by the joints: 70% of 1 N m / 40 mm =
+  // 17.5 N per pad, so friction carries at most 2 mu 17.5 N = 1.75 N of the weight m g = 4.9 N
   const ShakeParams p = FastParams(0.05);
   const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), p);
   EXPECT_FALSE(r.outcome.passed);
@@ -133,12 +133,34 @@ TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
   EXPECT_GT(r.outcome.slip_direction_H.y(), 0.9);  // it slides along the gravity, palm +y
   EXPECT_NE(r.outcome.verdict.find("slipped under gravity along palm +y"), std::string::npos)
       << r.outcome.verdict;
-  // net acceleration >= (m g - 2.5 N) / m = 4.8 m/s^2 after the ramp: falls 10 mm within
-  // sqrt(2 * 0.01 / 4.8) + ramp < 0.11 s of gravity
+  // net acceleration >= (m g - 2.5 N) / m = 4.8 m/s^2 after the ramp (a bound that also holds
+  // for 1.75 N): falls 10 mm within sqrt(2 * 0.01 / 4.8) + ramp < 0.11 s of gravity
   const double t_gravity = *r.phases[2].fell_at_s - r.phases[2].start_s - p.settle_s;
   EXPECT_GT(t_gravity, 0);
   EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 4.8) + p.ramp_s);
   EXPECT_GE(r.outcome.slip_m, p.slip_m);
+}
+
+TEST(ShakeTest, SqueezeBeyondTheJointCapsIsScaledDownAsAWhole) {
+  // a 200 N squeeze asked for: each pad's joint (1 N m on a 40 mm arm) may give 70% of its cap
+  // to it, 17.5 N per pad, so the squeeze is 35 N; clamping each joint alone would report 200 N
+  ShakeParams p = FastParams(0.8);
+  p.min_grip_force_n = 200;
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  EXPECT_NEAR(r.outcome.squeeze_n, 2 * 0.7 * 1.0 / 0.04, 1e-6);
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
+}
+
+TEST(ShakeTest, ForceClosureGraspWithASmallEpsilonSqueezesForTheLoadsMomentToo) {
+  // epsilon 0.4 < mu 0.8: the squeeze is 1.4 m (g + a) / epsilon (Ferrari-Canny bound), not / mu
+  GraspResult g = PadGrasp();
+  g.epsilon = 0.4;
+  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), FastParams(0.8));
+  EXPECT_NEAR(r.outcome.squeeze_n, 1.4 * 0.2 * (9.81 + 5) / 0.4, 1e-9);
+  // a larger epsilon than mu leaves the friction rule in charge
+  g.epsilon = 1.6;
+  EXPECT_NEAR(ShakeTest(PadHand(), g, BoxPart(0.2), FastParams(0.8)).squeeze_n,
+              1.4 * 0.2 * (9.81 + 5) / 0.8, 1e-9);
 }
 
 TEST(ShakeTest, RecordsThePartsMotionRelativeToThePalmWithoutChangingTheOutcome) {
