@@ -248,7 +248,6 @@ PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp
     out.links[i].f_W = forces[i];
     out.links[i].share = forces[i].dot(dirs[i]) / top;
   }
-  out.epsilon = grasp.epsilon;
   out.X_WH = grasp.X_WH();
   out.X_WL = hand::LinkPoses(hand, out.X_WH, grasp.joints);
   return out;

@@ -77,13 +77,11 @@ struct ShakeParams {
   double link_density = 1100;     ///< kg/m^3 of the moving links (soft tissue + bone ~ 1.1 g/cm^3)
   double part_density = 1000;     ///< kg/m^3, for ShakePartFromMesh when the scene gives no mass
   // exact mode: the grip force and the fingers' strength
-  /// Total squeeze = max(min_grip_force_n, grip_safety x mass x (gravity + amplitude) / mu,
-  /// and for a force-closure grasp grip_safety x mass x (gravity + amplitude) / epsilon): the
-  /// grip force that carries the largest load of the test by friction, and its moment about the
-  /// contacts (a grasp resists any load wrench of norm <= epsilon with a total normal force of
-  /// 1, Ferrari & Canny 1992), with the ~40% safety margin people keep above the slip force
-  /// (Westling & Johansson 1984, Exp Brain Res 53:277). Scaled down as a whole so that no joint
-  /// needs more than 70% of its torque cap for it (the rest holds the load).
+  /// Total squeeze = max(min_grip_force_n, grip_safety x mass x (gravity + amplitude) / mu): the
+  /// grip force that carries the largest load of the test by friction, with the ~40% safety
+  /// margin people keep above the slip force (Westling & Johansson 1984, Exp Brain Res 53:277).
+  /// Scaled down as a whole so that no joint needs more than 70% of its torque cap for it (the
+  /// rest of the cap holds the load).
   double grip_safety = 1.4;
   double min_grip_force_n = 1.0;
   /// Largest joint torques (flexion, and abduction "of comparable magnitude": Purves & Berme

@@ -128,13 +128,6 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   const double load = p.gravity + p.amplitude;
   rig.squeeze_n = std::max(p.min_grip_force_n,
                            p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
-  // a force-closure grasp resists any load wrench of norm <= epsilon with a total normal force
-  // of at most 1 (Ferrari & Canny 1992): the load at the centre of mass needs up to |F| /
-  // epsilon, which is more than |F| / mu when the contacts are far from the centre of mass and
-  // must hold its moment (as people raise their grip force with the load's torque: Kinoshita et
-  // al. 1997, J Neurophysiol 78:1619)
-  if (grasp.epsilon > 0)
-    rig.squeeze_n = std::max(rig.squeeze_n, p.grip_safety * part.mass * load / grasp.epsilon);
   std::vector<Vector3d> force(grasp.links.size());
   for (std::size_t i = 0; i < grasp.links.size(); ++i)
     force[i] = rig.squeeze_n / normal_sum * grasp.links[i].f_W;

@@ -42,7 +42,6 @@ struct PreparedGrasp {
   std::vector<ContactLink> links;            ///< links with contacts whose normals do not cancel
   std::vector<Eigen::Vector3d> contact_points_W;
   int contact_link_count = 0;                ///< distinct links named by the contacts
-  double epsilon = 0;                        ///< the grasp's epsilon quality (<= 0: no force closure)
 };
 
 /// What was placed in the world.

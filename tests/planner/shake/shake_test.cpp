@@ -151,18 +151,6 @@ TEST(ShakeTest, SqueezeBeyondTheJointCapsIsScaledDownAsAWhole) {
   EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
 }
 
-TEST(ShakeTest, ForceClosureGraspWithASmallEpsilonSqueezesForTheLoadsMomentToo) {
-  // epsilon 0.4 < mu 0.8: the squeeze is 1.4 m (g + a) / epsilon (Ferrari-Canny bound), not / mu
-  GraspResult g = PadGrasp();
-  g.epsilon = 0.4;
-  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), FastParams(0.8));
-  EXPECT_NEAR(r.outcome.squeeze_n, 1.4 * 0.2 * (9.81 + 5) / 0.4, 1e-9);
-  // a larger epsilon than mu leaves the friction rule in charge
-  g.epsilon = 1.6;
-  EXPECT_NEAR(ShakeTest(PadHand(), g, BoxPart(0.2), FastParams(0.8)).squeeze_n,
-              1.4 * 0.2 * (9.81 + 5) / 0.8, 1e-9);
-}
-
 TEST(ShakeTest, RecordsThePartsMotionRelativeToThePalmWithoutChangingTheOutcome) {
   const ShakeParams quiet = FastParams(0.05);
   ShakeParams recorded = quiet;
