@@ -206,6 +206,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   const std::vector<Isometry3d> X_WL0 = hand::LinkPoses(m.hand, X_WH0, m.grip.q_open);
   if (const int hit = query.FirstHit(m.all_shapes, X_WL0, 0.0); hit >= 0) {
     finish(X_WH0, m.grip.q_open, 0);
+    RoundForRecord(g);
     g.rejection = hit == 0 ? "hand starts in collision with the part"
                            : "collides with obstacle " + req.obstacles[hit - 1].name +
                                  " at the start of the approach";
@@ -223,6 +224,7 @@ GraspResult Planner::RunSampleWithRoll(Worker& worker, int index, double roll) c
   const std::vector<Isometry3d> X_WL = hand::LinkPoses(m.hand, X_WH, q);
   const double contact_distance = 2 * m.tol;
   g.contacts = PartContacts(m, world, X_WL, contact_distance);
+  RoundForRecord(g);  // scored as recorded: the file re-scores to the same numbers
   Score(req, g);
   if (std::optional<std::string> why = ObstacleRejection(m, query, X_WL, contact_distance))
     g.rejection = *why;

@@ -319,6 +319,46 @@ std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
   return out.str();
 }
 
+namespace {
+
+json ShakeJson(const ShakeOutcome& k) {
+  return json{{"passed", k.passed},
+               {"verdict", k.verdict},
+               {"failed_phase", k.failed_phase.empty() ? json() : json(k.failed_phase)},
+               {"while_squeezing", k.while_squeezing},
+               {"slip_m", k.slip_m},
+               {"slip_angle_rad", k.slip_angle_rad},
+               {"slip_direction_palm", Vec3(k.slip_direction_H)},
+               {"time_to_fall_s", k.time_to_fall_s ? json(*k.time_to_fall_s) : json()},
+               {"worst_time_s", k.worst_time_s},
+               {"contacts_planned", k.contacts_planned},
+               {"contacts_touching_at_end", k.contacts_touching_at_end},
+               {"max_contact_offset_m", k.max_contact_offset_m},
+               {"collision_shape", k.collision_shape},
+               {"squeeze_n", k.squeeze_n}};
+}
+
+// the file's head indented, each grasp compact on a line of its own: a third of the size of an
+// indented grasp, still one grasp per line to read or grep
+std::string LayOut(json doc) {
+  const std::string kPlace = "\x01grasps\x01";
+  json list = std::move(doc["grasps"]);
+  doc["grasps"] = kPlace;
+  std::string text = doc.dump(2);
+  std::string rows = "[";
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    rows.append(i ? ",\n    " : "\n    ");
+    rows.append(list[i].dump());
+  }
+  rows.append(list.empty() ? "]" : "\n  ]");
+  const std::string quoted = json(kPlace).dump();
+  text.replace(text.find(quoted), quoted.size(), rows);
+  text.append("\n");
+  return text;
+}
+
+}  // namespace
+
 std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                        const std::vector<GraspResult>& grasps) {
   json doc;
@@ -387,8 +427,8 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["sample_seed"] = g.sample_seed;
     j["grip"] = g.grip;
     j["roll_rad"] = g.roll;
-    // the planner stores unit quaternions and the file keeps them as they are, so a grasp read
-    // back (plan --resume) is written again with the same bytes
+    // the planner records the pose rounded (RoundForRecord) and the file keeps it as it is, so a
+    // grasp read back (plan --resume) is written again with the same bytes
     j["hand_pose"] = PoseJson(g.p_WH, g.q_WH);
     j["joint_angles_rad"] = std::vector<double>(g.joints.data(), g.joints.data() + g.joints.size());
     // a two-hand grasp: contacts is the union (first hand's first), re-scorable as it is
@@ -411,29 +451,43 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     j["group_size"] = g.group_size;
     j["natural"] = g.natural ? NaturalJson(*g.natural) : json();
     j["task"] = g.task ? TaskJson(*g.task) : json();
-    if (g.shake) {
-      const ShakeOutcome& k = *g.shake;
-      j["shake"] = {{"passed", k.passed},
-                    {"verdict", k.verdict},
-                    {"failed_phase", k.failed_phase.empty() ? json() : json(k.failed_phase)},
-                    {"while_squeezing", k.while_squeezing},
-                    {"slip_m", k.slip_m},
-                    {"slip_angle_rad", k.slip_angle_rad},
-                    {"slip_direction_palm", Vec3(k.slip_direction_H)},
-                    {"time_to_fall_s", k.time_to_fall_s ? json(*k.time_to_fall_s) : json()},
-                    {"worst_time_s", k.worst_time_s},
-                    {"contacts_planned", k.contacts_planned},
-                    {"contacts_touching_at_end", k.contacts_touching_at_end},
-                    {"max_contact_offset_m", k.max_contact_offset_m},
-                    {"collision_shape", k.collision_shape},
-                    {"squeeze_n", k.squeeze_n}};
-    } else {
-      j["shake"] = json();
-    }
+    j["shake"] = g.shake ? ShakeJson(*g.shake) : json();
     list.push_back(std::move(j));
   }
   doc["grasps"] = std::move(list);
-  return doc.dump(2) + "\n";
+  return LayOut(std::move(doc));
+}
+
+std::string WithShakeOutcomes(const std::string& text, const std::string& path,
+                              const std::vector<std::pair<int, ShakeOutcome>>& outcomes) {
+  json doc = ParseDocument(text, path);
+  json& list = doc["grasps"];
+  for (const auto& [i, outcome] : outcomes) {
+    if (!list.is_array() || i < 0 || i >= static_cast<int>(list.size()))
+      throw InputError(path + ": grasps[" + std::to_string(i) + "] does not exist");
+    list[i]["shake"] = ShakeJson(outcome);
+  }
+  return LayOut(std::move(doc));
+}
+
+double RoundForRecord(double x) {
+  constexpr double kPerUnit = 1 / kRecordResolution;  // 1e7, exact
+  // k / 1e7 is the double nearest to the decimal k * 1e-7: its shortest form has <= 7 decimals
+  return std::round(x * kPerUnit) / kPerUnit;
+}
+
+void RoundForRecord(GraspResult& g) {
+  const auto round_all = [](auto&& v) {
+    for (int i = 0; i < v.size(); ++i) v[i] = RoundForRecord(v[i]);
+  };
+  round_all(g.p_WH);
+  round_all(g.q_WH.coeffs());
+  round_all(g.joints);
+  g.approach_distance = RoundForRecord(g.approach_distance);
+  for (Contact& c : g.contacts) {
+    round_all(c.p_W);
+    round_all(c.n_W);
+  }
 }
 
 std::string GraspsCsv(const std::vector<GraspResult>& grasps) {

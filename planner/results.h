@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/natural.h"
@@ -123,6 +124,25 @@ struct PlanSummary {
   double seconds = 0;
   double grasps_per_second() const { return seconds > 0 ? samples / seconds : 0; }
 };
+
+/// grasps.json's text (read from `path`) with the shake outcomes of the grasps at the given
+/// positions of its "grasps" list set, laid out as GraspsJson lays it out; InputError names the
+/// file when it is not JSON or a position is not in the list.
+std::string WithShakeOutcomes(const std::string& text, const std::string& path,
+                              const std::vector<std::pair<int, ShakeOutcome>>& outcomes);
+
+/// The resolution a grasp is recorded with: positions (m), joint angles and the approach distance
+/// (m), unit normals and quaternion components are rounded to multiples of 1e-7 when the sample
+/// is made, before it is scored. 0.1 um and 0.1 urad are far below any mesh's or joint's
+/// precision, the file needs about half the digits, and what grasps.json holds is exactly what
+/// was scored: re-scoring it (`graspsim quality`) or resuming from it gives the same numbers.
+/// The roll stays exact (later rounds sample near it).
+constexpr double kRecordResolution = 1e-7;
+
+/// x rounded to the nearest multiple of kRecordResolution (written in the shortest form).
+double RoundForRecord(double x);
+/// The recorded pose, joints, approach distance and contacts of g rounded (RoundForRecord).
+void RoundForRecord(GraspResult& g);
 
 /// The value rank_by orders by: epsilon, volume, natural score (0 when unset), or the task
 /// quality (wrench scale when set, else gravity load; 0 when unset).

@@ -1,5 +1,4 @@
 // graspsim shake and plan's shake: the best usable grasps of a plan shaken in the physics engine.
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -14,7 +13,6 @@ namespace graspsim::app {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 // The scene named in the file: as given (relative to the working folder, as `graspsim plan`
 // records it), else relative to the grasps file's folder.
@@ -96,15 +94,11 @@ planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const Sce
 }
 
 void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {
-  json doc = json::parse(sim::ReadWholeFile(plan.path));
-  for (int i : shaken) {
-    const planner::GraspResult& g = plan.grasps[i];
-    // the outcome as the planner's writer serialises it
-    const json one =
-        json::parse(planner::GraspsJson(planner::RunInfo{}, planner::Summarize({g}), {g}));
-    doc["grasps"][i]["shake"] = one.at("grasps").at(0).at("shake");
-  }
-  sim::WriteFileAtomically(plan.path, doc.dump(2) + "\n");
+  std::vector<std::pair<int, planner::ShakeOutcome>> outcomes;
+  for (int i : shaken)
+    if (plan.grasps[i].shake) outcomes.emplace_back(i, *plan.grasps[i].shake);
+  sim::WriteFileAtomically(plan.path, planner::WithShakeOutcomes(sim::ReadWholeFile(plan.path),
+                                                                 plan.path, outcomes));
 }
 
 }  // namespace graspsim::app

@@ -286,6 +286,54 @@ TEST(Plan, KeepsTheSameExamplesAndCountsWhateverTheThreadCount) {
             GraspsJson(InfoOf(r, three), three.summary, three.grasps));
 }
 
+// every recorded number on the 1e-7 grid (RoundForRecord), so the file holds what was scored
+bool OnTheRecordGrid(double x) { return x == RoundForRecord(x); }
+
+TEST(Plan, RecordsOnTheRecordGridAndScoresWhatItRecords) {
+  const hand::HandModel hand = Gripper();
+  PlanRequest r = BoxRequest(0.02);
+  r.settings.grasps = 30;
+  r.settings.rejected_examples = -1;
+  const PlanResult result = Plan(r, hand);
+  const std::vector<GraspResult> back =
+      ParseGraspsJson(GraspsJson(InfoOf(r, result), result.summary, result.grasps), "grasps.json");
+  ASSERT_EQ(back.size(), result.grasps.size());
+  int scored = 0;
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    const GraspResult& g = result.grasps[i];
+    for (int k = 0; k < 3; ++k) EXPECT_TRUE(OnTheRecordGrid(g.p_WH[k])) << g.p_WH[k];
+    for (int k = 0; k < g.joints.size(); ++k) EXPECT_TRUE(OnTheRecordGrid(g.joints[k]));
+    for (const Contact& c : g.contacts)
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_TRUE(OnTheRecordGrid(c.p_W[k])) << c.p_W[k];
+        EXPECT_TRUE(OnTheRecordGrid(c.n_W[k])) << c.n_W[k];
+      }
+    // read back bit for bit, and re-scored from the file to the very same epsilon
+    EXPECT_EQ(back[i].contacts.size(), g.contacts.size());
+    EXPECT_EQ(back[i].joints, g.joints);
+    if (g.contacts.empty()) continue;
+    QualityParams params = r.quality;
+    params.exact_nonclosure_epsilon = r.settings.exact_rejected_epsilon;
+    EXPECT_EQ(EvaluateGrasp(back[i].contacts, params).epsilon, g.epsilon) << "grasp " << g.id;
+    ++scored;
+  }
+  EXPECT_GT(scored, 0);
+}
+
+TEST(GraspsJson, WritesEachGraspOnALineOfItsOwn) {
+  const hand::HandModel hand = Gripper();
+  PlanRequest r = BoxRequest(0.02);
+  r.settings.grasps = 10;
+  r.settings.rejected_examples = -1;
+  const PlanResult result = Plan(r, hand);
+  const std::string text = GraspsJson(InfoOf(r, result), result.summary, result.grasps);
+  std::size_t lines = 0;
+  for (std::size_t at = text.find("\n    {\"approach_distance\""); at != std::string::npos;
+       at = text.find("\n    {\"approach_distance\"", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, result.grasps.size());
+}
+
 // a plan stopped by its cancel flag after about `after` samples (set from the progress callback)
 PlanResult CancelledPlan(PlanRequest r, const hand::HandModel& hand, int after) {
   std::atomic<bool> cancel{false};
