@@ -1,4 +1,4 @@
-// The hand's skin: closed and wound outward in every grip, enclosing every point of every link
+// The hand's skin: closed and wound outward, enclosing every point of every link
 // shape, moving with the joints, keeping neighbouring fingers apart, and refusing bad input.
 #include "hand/hand_skin.h"
 
@@ -22,20 +22,17 @@ using testing::SignedVolume;
 using testing::SomePalmPose;
 using testing::WindingNumber;
 
-TEST(HandSkin, IsClosedAndWoundOutwardInEveryGripOfBothHands) {
-  for (const Side side : {Side::kRight, Side::kLeft}) {
-    const HandModel hand = BuiltInHand("human", side);
-    for (const Grip& grip : hand.grips()) {
-      for (const Eigen::VectorXd& q : {grip.q_open, grip.q_closed}) {
-        const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
-        const sim::MeshTopology topology = sim::AnalyzeTopology(skin);
-        EXPECT_TRUE(topology.closed()) << grip.name << ": " << topology.boundary_edges
-                                       << " open, " << topology.non_manifold_edges
-                                       << " non-manifold, " << topology.orientation_conflicts
-                                       << " conflicting edges";
-        EXPECT_GT(SignedVolume(skin), 0) << grip.name;
-      }
-    }
+TEST(HandSkin, IsClosedAndWoundOutwardOpenAndClosed) {
+  // one grip here, open and closed; every grip of both hands in the slow tests
+  const HandModel hand = BuiltInHand("human");
+  const Grip& grip = hand.GetGrip("Cylindrical Power Grip");
+  for (const Eigen::VectorXd& q : {grip.q_open, grip.q_closed}) {
+    const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
+    const sim::MeshTopology topology = sim::AnalyzeTopology(skin);
+    EXPECT_TRUE(topology.closed()) << topology.boundary_edges << " open, "
+                                   << topology.non_manifold_edges << " non-manifold, "
+                                   << topology.orientation_conflicts << " conflicting edges";
+    EXPECT_GT(SignedVolume(skin), 0);
   }
 }
 
@@ -46,9 +43,11 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
   const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
   const std::vector<Vector3d> points = ShapeSurfacePoints(hand, SomePalmPose(), q);
   ASSERT_GT(points.size(), 200u);
-  int outside = 0;
-  for (const Vector3d& p : points) outside += WindingNumber(skin, p) < 0.5;
-  EXPECT_EQ(outside, 0) << "of " << points.size() << " points";
+  // every third point here (each link still has dozens); every point in the slow tests
+  int outside = 0, checked = 0;
+  for (std::size_t i = 0; i < points.size(); i += 3, ++checked)
+    outside += WindingNumber(skin, points[i]) < 0.5;
+  EXPECT_EQ(outside, 0) << "of " << checked << " points";
 }
 
 TEST(HandSkin, LiesWithinTheBlendOfTheLinkShapes) {
