@@ -102,7 +102,17 @@ std::vector<double> Numbers(const json& v, const std::string& key, std::size_t n
   return out;
 }
 
+// "hand": "first" (the default) or "second" (the scene's second_hand)
+void ParseWhichHand(const json& b, ApiCall& c) {
+  if (!b.contains("hand")) return;
+  const std::string which = String(b["hand"], "hand");
+  if (which != "first" && which != "second")
+    throw ApiError(400, "hand: expected \"first\" or \"second\" (was " + Shown(b["hand"]) + ")");
+  c.second_hand = which == "second";
+}
+
 void ParseApproach(const json& b, ApiCall& c) {
+  ParseWhichHand(b, c);
   if (!b.contains("point")) throw ApiError(400, "point: required (a point on the part, part frame, m)");
   const std::vector<double> p = Numbers(b["point"], "point", 3, -1e4, 1e4);
   c.point_P = {p[0], p[1], p[2]};
@@ -113,6 +123,7 @@ void ParseApproach(const json& b, ApiCall& c) {
 }
 
 void ParseHand(const json& b, ApiCall& c) {
+  ParseWhichHand(b, c);
   if (b.contains("side")) {
     c.name = String(b["side"], "side");
     if (c.name != "right" && c.name != "left")
@@ -181,19 +192,20 @@ ApiCall ParseApiRequest(const std::string& method, const std::string& path,
   }
   if (n == 1 && a == "approach") {
     post(Endpoint::kSetApproach);
-    ParseApproach(Body(body, {"point", "tilt_deg"}), c);
+    ParseApproach(Body(body, {"point", "tilt_deg", "hand"}), c);
     return c;
   }
   if (n == 1 && a == "grip") {
     post(Endpoint::kSetGrip);
-    const json b = Body(body, {"name"});
+    const json b = Body(body, {"name", "hand"});
     if (!b.contains("name")) throw ApiError(400, "name: required (a grip name)");
     c.name = String(b["name"], "name");
+    ParseWhichHand(b, c);
     return c;
   }
   if (n == 1 && a == "hand") {
     post(Endpoint::kSetHand);
-    ParseHand(Body(body, {"side", "size"}), c);
+    ParseHand(Body(body, {"side", "size", "hand"}), c);
     return c;
   }
   if (n == 2 && a == "hand" && s[1] == "start") return get(Endpoint::kStartHand);
@@ -213,6 +225,7 @@ ApiCall ParseApiRequest(const std::string& method, const std::string& path,
     c.index = Index(s[1], "a grasp id");
     if (n == 2) return get(Endpoint::kGrasp);
     if (s[2] == "hand") return get(Endpoint::kGraspHand);
+    if (s[2] == "skin") return get(Endpoint::kGraspSkin);
     if (s[2] == "image.png") return get(Endpoint::kGraspImage);
     if (s[2] == "shake") {
       post(Endpoint::kShake);
@@ -236,6 +249,7 @@ Response CheckApiRequest(const std::string& method, const std::string& path,
     const ApiCall c = ParseApiRequest(method, path, body);
     json out = {{"endpoint", static_cast<int>(c.endpoint)},
                 {"index", c.index},
+                {"hand", c.second_hand ? "second" : "first"},
                 {"name", c.name},
                 {"size", c.size},
                 {"point", {c.point_P.x(), c.point_P.y(), c.point_P.z()}},

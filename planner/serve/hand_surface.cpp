@@ -2,13 +2,22 @@
 
 #include <variant>
 
+#include "hand/hand_skin.h"
 #include "hand/kinematics.h"
 #include "sim/shape_tessellation.h"
 
 namespace graspsim::serve {
 
 sim::TriangleMesh HandSurface(const hand::HandModel& hand, const Eigen::VectorXd& q,
-                              const Eigen::Isometry3d& X_FH) {
+                              const Eigen::Isometry3d& X_FH, HandLook look) {
+  if (look == HandLook::kSkin) {
+    hand::SkinParams params;
+    params.cell_m = kPageSkinCellM;
+    // above the coarser grid's meshing error (about cell^2 / link radius), so the skin still
+    // encloses every link shape
+    params.offset_m = 0.0012;
+    return hand::HandSkin(hand, X_FH, q, params);
+  }
   sim::TriangleMesh out;
   const std::vector<Eigen::Isometry3d> X_FL = hand::LinkPoses(hand, X_FH, q);
   for (const hand::PlacedShape& placed : hand::ShapePoses(hand, X_FL)) {

@@ -58,7 +58,8 @@ class ApiError : public std::runtime_error {
 /// The API's endpoints (README "serve" lists them with their bodies).
 enum class Endpoint {
   kScene, kMeshes, kColor, kGrips, kGripThumbnail, kSetApproach, kSetGrip, kSetHand, kStartHand,
-  kStartPlan, kPlanStatus, kCancelPlan, kGrasps, kGrasp, kGraspHand, kGraspImage, kShake, kSave,
+  kStartPlan, kPlanStatus, kCancelPlan, kGrasps, kGrasp, kGraspHand, kGraspSkin, kGraspImage,
+  kShake, kSave,
 };
 
 /// One API request, parsed and checked (every number finite and in range), before the session
@@ -66,6 +67,8 @@ enum class Endpoint {
 struct ApiCall {
   Endpoint endpoint = Endpoint::kScene;
   int index = -1;                    ///< grip index or grasp id from the path
+  /// approach, grip, hand: the scene's second hand (body "hand": "second") instead of the first
+  bool second_hand = false;
   std::string name;                  ///< colour method, grip name, hand side
   std::string size;                  ///< hand size: a percentile name ("" = keep)
   std::optional<double> hand_length_m, hand_breadth_m;

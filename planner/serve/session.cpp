@@ -34,6 +34,7 @@ using nlohmann::json;
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kShakeRecordPeriodS = 1.0 / 30;  // replay frames: 30 per second of the test
+constexpr double kHandRoundM = 1e-5;               // hand meshes sent to 10 um
 
 std::string Dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
@@ -44,11 +45,15 @@ json PoseJson(const Isometry3d& X) {
   return {{"position", Vec(X.translation())}, {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-// a mesh as flat arrays (three.js BufferGeometry takes them as they are)
-json MeshJson(const sim::TriangleMesh& mesh) {
+// a mesh as flat arrays (three.js BufferGeometry takes them as they are); coordinates rounded to
+// multiples of `round_m` when > 0 (a hand's skin: 10 um keeps it exact on screen and the JSON
+// a third of the size)
+json MeshJson(const sim::TriangleMesh& mesh, double round_m = 0) {
   std::vector<double> v;
   v.reserve(mesh.vertices.size() * 3);
   for (const Vector3d& p : mesh.vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
+  if (round_m > 0)
+    for (double& x : v) x = std::round(x / round_m) * round_m;
   std::vector<int> t;
   t.reserve(mesh.triangles.size() * 3);
   for (const Eigen::Vector3i& f : mesh.triangles) t.insert(t.end(), {f.x(), f.y(), f.z()});
@@ -122,6 +127,7 @@ struct Session::Impl {
   std::map<std::string, std::string> color_bodies;  // per method
   std::map<std::string, std::string> thumbnails;    // "side/index" -> PNG
   std::string meshes_body;
+  std::map<int, std::string> skin_bodies;  // grasp id -> its hands' skins (of the last plan)
 
   std::thread plan_thread;
   std::atomic<bool> cancel{false};
@@ -142,6 +148,28 @@ struct Session::Impl {
 
   // the part pose the page draws (the scene's; the goal of an assembly path)
   Isometry3d X_WP() const { return scene.part.X_WP; }
+
+  // the scene as one of its hands sees it: the first, or the second (app::SecondHandScene: hand,
+  // grip and approach replaced by second_hand's); 409 when the scene has no second hand
+  planner::SceneSpec HandScene(bool second) const {
+    if (!second) return scene;
+    if (!scene.second_hand)
+      throw ApiError(409, "the scene has no second_hand (a one-hand scene: leave \"hand\" out)");
+    return app::SecondHandScene(scene);
+  }
+
+  // takes the hand, grip and approach of a HandScene(second) back into the scene
+  void SetHandScene(bool second, const planner::SceneSpec& s) {
+    if (!second) {
+      scene.hand = s.hand;
+      scene.grip = s.grip;
+      scene.approach = s.approach;
+      return;
+    }
+    scene.second_hand->hand = s.hand;
+    scene.second_hand->grip = s.grip;
+    scene.second_hand->approach = *s.approach;
+  }
 
   // the scene's approach resolved in the part frame: snapped point, normal, direction
   json ApproachJson(const planner::SceneSpec& s) const {
@@ -242,6 +270,7 @@ struct Session::Impl {
                  {"grip", scene.grip},
                  {"grips", grips},
                  {"approach", ApproachJson(scene)},
+                 {"second_hand", SecondHandJson()},
                  {"planner",
                   {{"seed", p.seed},
                    {"time_s", Optional(p.time_s)},
@@ -255,6 +284,16 @@ struct Session::Impl {
                    {"red_m", scene.color.red},
                    {"blue_m", scene.color.blue}}},
                  {"plan", PlanStatus()}});
+  }
+
+  // the second hand's side, size, grip and approach; null for a one-hand scene
+  json SecondHandJson() const {
+    if (!scene.second_hand) return nullptr;
+    const planner::SceneSpec s = HandScene(true);
+    json grips = json::array();
+    for (const hand::Grip& g : app::SceneHand(s).grips()) grips.push_back(g.name);
+    return {{"hand", HandJson(s)}, {"grip", s.grip}, {"grips", grips},
+            {"approach", ApproachJson(s)}};
   }
 
   Response Meshes() {
@@ -364,12 +403,12 @@ struct Session::Impl {
 
   Response SetApproach(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    planner::SceneSpec s = scene;
+    planner::SceneSpec s = HandScene(c.second_hand);
     planner::ApproachSpec a;
     a.kind = planner::ApproachSpec::Kind::kPoint;
     a.p_PA = c.point_P;
     a.tilt = c.tilt_deg / kRadToDeg;
-    a.line = scene.approach ? scene.approach->line : 0;
+    a.line = s.approach ? s.approach->line : 0;
     s.approach = a;
     json approach;
     try {
@@ -379,13 +418,14 @@ struct Session::Impl {
     }
     // the snapped point is what the planner starts from: keep it (so saving records it)
     s.approach->p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
-    scene = s;
-    return Json({{"approach", approach}});
+    SetHandScene(c.second_hand, s);
+    return Json({{"approach", approach}, {"hand", c.second_hand ? "second" : "first"}});
   }
 
   Response SetGrip(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    const hand::HandModel hand = app::SceneHand(scene);
+    planner::SceneSpec s = HandScene(c.second_hand);
+    const hand::HandModel hand = app::SceneHand(s);
     std::string name;
     for (const hand::Grip& g : hand.grips())
       if (hand::NormalisedName(g.name) == hand::NormalisedName(c.name)) name = g.name;
@@ -394,13 +434,14 @@ struct Session::Impl {
       for (const hand::Grip& g : hand.grips()) names += (names.empty() ? "" : ", ") + g.name;
       throw ApiError(400, "name: unknown grip \"" + c.name + "\" (expected one of " + names + ")");
     }
-    scene.grip = name;
-    return Json({{"grip", name}});
+    s.grip = name;
+    SetHandScene(c.second_hand, s);
+    return Json({{"grip", name}, {"hand", c.second_hand ? "second" : "first"}});
   }
 
   Response SetHand(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    planner::SceneSpec s = scene;
+    planner::SceneSpec s = HandScene(c.second_hand);
     if (c.name == "left") s.hand.choice.side = hand::Side::kLeft;
     if (c.name == "right") s.hand.choice.side = hand::Side::kRight;
     if (!c.size.empty()) {
@@ -424,17 +465,29 @@ struct Session::Impl {
     } catch (const InputError& e) {
       throw ApiError(422, e.what());
     }
-    scene = s;
-    return Json({{"hand", HandJson(scene)}});
+    SetHandScene(c.second_hand, s);
+    return Json({{"hand", HandJson(s)}, {"which", c.second_hand ? "second" : "first"}});
   }
 
   Response StartHand() {
     planner::SceneSpec s;
+    std::optional<planner::SceneSpec> second;
     {
       const std::lock_guard<std::mutex> lock(mutex);
       s = scene;
+      if (scene.second_hand) second = HandScene(true);
     }
-    // the open hand where the planner starts (roll 0), as graspsim render draws it, part frame
+    json out = StartHandJson(s);
+    if (second) {
+      const json two = StartHandJson(*second);
+      out["second_hand"] = two["hand"];
+      out["second_palm_pose"] = two["palm_pose"];
+    }
+    return Json(out);
+  }
+
+  // the open hand where the planner starts (roll 0), as graspsim render draws it, part frame
+  json StartHandJson(planner::SceneSpec s) const {
     s.assembly_path.clear();
     s.part.X_WP = Isometry3d::Identity();
     planner::RequireForPlanning(s);
@@ -443,8 +496,8 @@ struct Session::Impl {
     request.settings.grasps = 1;
     const planner::Planner planner(request, hand);
     const Isometry3d X_PH = planner.StartPalmPose(0.0);
-    return Json({{"hand", MeshJson(HandSurface(hand, hand.GetGrip(s.grip).q_open, X_PH))},
-                 {"palm_pose", PoseJson(X_PH)}});
+    return {{"hand", MeshJson(HandSurface(hand, hand.GetGrip(s.grip).q_open, X_PH), kHandRoundM)},
+            {"palm_pose", PoseJson(X_PH)}};
   }
 
   Response StartPlan(const ApiCall& c) {
@@ -500,6 +553,7 @@ struct Session::Impl {
       seconds.store(result->result.summary.seconds);
       state = result->result.summary.interrupted ? "cancelled" : "done";
       planned = std::move(result);
+      skin_bodies.clear();
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(mutex);
       seconds.store(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -543,15 +597,50 @@ struct Session::Impl {
     out["mu"] = g.quality.mu;
     out["cone_half_angle_deg"] = std::atan(g.quality.mu) * kRadToDeg;
     out["palm_gap_mm"] = g.palm_gap * 1e3;
+    out["pair"] = nullptr;
+    if (g.pair) {
+      const auto hand_json = [&](const planner::HandGrasp& h) {
+        return json{{"id", h.id},
+                    {"grip", h.grip},
+                    {"roll_deg", h.roll * kRadToDeg},
+                    {"palm_pose", PoseJson(X_PW * h.X_WH())},
+                    {"joints", std::vector<double>(h.joints.data(), h.joints.data() + h.joints.size())},
+                    {"contacts", h.contacts.size()},
+                    {"epsilon", h.epsilon},
+                    {"palm_gap_mm", h.palm_gap * 1e3}};
+      };
+      out["pair"] = {{"first", hand_json(g.pair->first)},
+                     {"second", hand_json(g.pair->second)},
+                     {"hand_gap_mm", g.pair->hand_gap * 1e3}};
+    }
     return Json(out);
   }
 
-  Response GraspHand(int id) {
+  // the grasp's hand (and the second hand of a pair) as link shapes or skin, part frame; the
+  // skins are kept per grasp (a grasp's skin costs tens of ms, its JSON is hundreds of kB)
+  Response GraspHand(int id, HandLook look) {
     const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
     const std::shared_ptr<app::PlannedScene>& plan = found.first;
     const planner::GraspResult& g = found.second;
-    const Isometry3d X_PH = plan->request.X_WP.inverse(Eigen::Isometry) * g.X_WH();
-    return Json({{"hand", MeshJson(HandSurface(plan->hand, g.joints, X_PH))}});
+    if (look == HandLook::kSkin) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (planned == plan)
+        if (auto it = skin_bodies.find(id); it != skin_bodies.end())
+          return {200, "application/json", it->second};
+    }
+    const Isometry3d X_PW = plan->request.X_WP.inverse(Eigen::Isometry);
+    json out = {{"hand", MeshJson(HandSurface(plan->hand, g.joints, X_PW * g.X_WH(), look), kHandRoundM)},
+                {"look", look == HandLook::kSkin ? "skin" : "links"}};
+    if (g.pair && plan->second)
+      out["second_hand"] = MeshJson(
+          HandSurface(plan->second->hand, g.pair->second.joints, X_PW * g.pair->second.X_WH(), look),
+          kHandRoundM);
+    std::string body = Dump(out);
+    if (look == HandLook::kSkin) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (planned == plan) skin_bodies[id] = body;
+    }
+    return {200, "application/json", std::move(body)};
   }
 
   Response GraspImage(int id) {
@@ -694,7 +783,8 @@ struct Session::Impl {
       }
       case Endpoint::kGrasps: return Grasps();
       case Endpoint::kGrasp: return Grasp(c.index);
-      case Endpoint::kGraspHand: return GraspHand(c.index);
+      case Endpoint::kGraspHand: return GraspHand(c.index, HandLook::kLinks);
+      case Endpoint::kGraspSkin: return GraspHand(c.index, HandLook::kSkin);
       case Endpoint::kGraspImage: return GraspImage(c.index);
       case Endpoint::kShake: return Shake(c.index);
       case Endpoint::kSave: return Save(c);

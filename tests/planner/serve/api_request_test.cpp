@@ -28,9 +28,34 @@ TEST(ParseApiRequest, ReadsAnApproachPointAndTilt) {
   EXPECT_EQ(c.tilt_deg, Eigen::Vector2d(10, -5));
 }
 
+TEST(ParseApiRequest, ReadsWhichHandAnApproachGripOrSizeIsFor) {
+  EXPECT_FALSE(ParseApiRequest("POST", "/api/approach", R"({"point": [0, 0, 0]})").second_hand);
+  EXPECT_FALSE(
+      ParseApiRequest("POST", "/api/approach", R"({"point": [0, 0, 0], "hand": "first"})").second_hand);
+  const ApiCall a = ParseApiRequest("POST", "/api/approach",
+                                    R"({"point": [0.25, 0, 0.02], "tilt_deg": [0, 30], "hand": "second"})");
+  EXPECT_TRUE(a.second_hand);
+  EXPECT_EQ(a.tilt_deg, Eigen::Vector2d(0, 30));
+  const ApiCall g = ParseApiRequest("POST", "/api/grip", R"({"name": "Tip Pinch", "hand": "second"})");
+  EXPECT_TRUE(g.second_hand);
+  EXPECT_EQ(g.name, "Tip Pinch");
+  EXPECT_TRUE(ParseApiRequest("POST", "/api/hand", R"({"side": "left", "hand": "second"})").second_hand);
+  // anything else is a 400 naming the key
+  for (const char* body : {R"({"point": [0, 0, 0], "hand": "third"})", R"({"point": [0, 0, 0], "hand": 2})",
+                           R"({"point": [0, 0, 0], "hand": ""})"}) {
+    const auto [status, message] = Refusal("POST", "/api/approach", body);
+    EXPECT_EQ(status, 400) << body;
+    EXPECT_EQ(message.rfind("hand: expected", 0), 0u) << message;
+  }
+  // the plan takes no hand (it plans both hands of a pair together)
+  EXPECT_EQ(Refusal("POST", "/api/plan", R"({"grasps": 5, "hand": "second"})").first, 400);
+}
+
 TEST(ParseApiRequest, ReadsGraspIdsAndGripIndicesFromThePath) {
   EXPECT_EQ(ParseApiRequest("GET", "/api/grasps/42", "").index, 42);
   EXPECT_EQ(ParseApiRequest("GET", "/api/grasps/42/hand", "").endpoint, Endpoint::kGraspHand);
+  EXPECT_EQ(ParseApiRequest("GET", "/api/grasps/42/skin", "").endpoint, Endpoint::kGraspSkin);
+  EXPECT_EQ(Refusal("POST", "/api/grasps/42/skin", "").first, 405);
   EXPECT_EQ(ParseApiRequest("POST", "/api/grasps/7/shake", "").endpoint, Endpoint::kShake);
   EXPECT_EQ(ParseApiRequest("GET", "/api/grips/3/thumbnail.png", "").index, 3);
   EXPECT_EQ(ParseApiRequest("GET", "/api/color/psd", "").name, "psd");

@@ -178,3 +178,78 @@ TEST(ServedSession, RefusesAPlanWithoutAnApproachWith422) {
 
 }  // namespace
 }  // namespace graspsim::serve
+
+namespace graspsim::serve {
+namespace {
+
+// pairs through the API: the second hand's point and tilt as the page sets them, a sample count,
+// both hands of a pair, their skins; the same pairs as app::PlanScene on the scene so changed
+TEST(ServedSession, PlansPairsWithTheSecondHandsPointAndTilt) {
+  Served served(testing::kScenes + "beam_two_hands.yaml");
+  httplib::Client c = served.Client();
+  const httplib::Result set = c.Post(
+      "/api/approach", R"({"point": [-0.22, 0.0, 0.02], "tilt_deg": [0, 10], "hand": "second"})",
+      "application/json");
+  ASSERT_EQ(set->status, 200) << set->body;
+  const httplib::Result start = c.Post("/api/plan", R"({"grasps": 24, "seed": 5})", "application/json");
+  ASSERT_EQ(start->status, 202) << start->body;
+  const json done = WaitForPlan(c, 120);
+  ASSERT_EQ(done["state"], "done") << done.dump();
+
+  planner::SceneSpec scene = planner::LoadScene(testing::kScenes + "beam_two_hands.yaml");
+  scene.second_hand->approach.p_PA = Eigen::Vector3d(-0.22, 0, 0.02);
+  scene.second_hand->approach.tilt = Eigen::Vector2d(0, 10 * M_PI / 180);
+  scene.planner.grasps = 24;
+  scene.planner.seed = 5;
+  const app::PlannedScene direct = [&] {
+    std::optional<app::PlannedScene> p;
+    app::WithThreads(2, [&] { p = app::PlanScene(scene, app::PrepareSceneMeshes(scene)); });
+    return *p;
+  }();
+  ASSERT_FALSE(direct.result.grasps.empty());
+  EXPECT_EQ(done["summary"]["samples"], direct.result.summary.samples);
+  EXPECT_EQ(done["summary"]["usable"], direct.result.summary.usable);
+
+  // the best pair: both hands, the second on the -x half where its point is
+  const planner::GraspResult& best = direct.result.grasps.front();
+  ASSERT_TRUE(best.pair);
+  const json g = JsonOf(c.Get("/api/grasps/" + std::to_string(best.id)));
+  ASSERT_TRUE(g["pair"].is_object()) << g.dump().substr(0, 300);
+  EXPECT_EQ(g["epsilon"].get<double>(), best.epsilon);
+  EXPECT_EQ(g["pair"]["first"]["id"], best.pair->first.id);
+  EXPECT_EQ(g["pair"]["second"]["id"], best.pair->second.id);
+  EXPECT_GT(g["pair"]["first"]["palm_pose"]["position"][0].get<double>(), 0.05);
+  EXPECT_LT(g["pair"]["second"]["palm_pose"]["position"][0].get<double>(), -0.05);
+  EXPECT_EQ(g["contact_points"].size(), best.contacts.size());
+  EXPECT_NEAR(g["pair"]["hand_gap_mm"].get<double>(), best.pair->hand_gap * 1e3, 1e-9);
+
+  // its hands: link shapes, then skins (cached: the same answer twice)
+  const json links = JsonOf(c.Get("/api/grasps/" + std::to_string(best.id) + "/hand"));
+  ASSERT_TRUE(links.contains("second_hand"));
+  EXPECT_EQ(links["look"], "links");
+  EXPECT_EQ(links["second_hand"]["triangles"].size(), links["hand"]["triangles"].size());
+  const httplib::Result skin = c.Get("/api/grasps/" + std::to_string(best.id) + "/skin");
+  ASSERT_EQ(skin->status, 200);
+  const json skins = JsonOf(skin);
+  EXPECT_EQ(skins["look"], "skin");
+  ASSERT_TRUE(skins.contains("second_hand"));
+  EXPECT_GT(skins["hand"]["triangles"].size(), 3000u);
+  EXPECT_GT(skins["second_hand"]["triangles"].size(), 3000u);
+  double min_x = 1;
+  for (std::size_t k = 0; k < skins["second_hand"]["vertices"].size(); k += 3)
+    min_x = std::min(min_x, skins["second_hand"]["vertices"][k].get<double>());
+  EXPECT_LT(min_x, -0.1);
+  EXPECT_EQ(c.Get("/api/grasps/" + std::to_string(best.id) + "/skin")->body, skin->body);
+  std::cout << "pair " << best.id << ": skin " << skins["hand"]["triangles"].size() / 3 << " + "
+            << skins["second_hand"]["triangles"].size() / 3 << " triangles, " << skin->body.size()
+            << " bytes of JSON\n";
+
+  // a pair is not shaken (as graspsim shake)
+  const httplib::Result shake = c.Post("/api/grasps/" + std::to_string(best.id) + "/shake", "",
+                                       "application/json");
+  ASSERT_TRUE(shake);
+  EXPECT_EQ(shake->status, 422) << shake->body;
+}
+
+}  // namespace
+}  // namespace graspsim::serve

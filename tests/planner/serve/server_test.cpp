@@ -245,3 +245,84 @@ TEST(Server, BindsToLoopbackByDefaultAndNamesAnAddressItCannotBind) {
 
 }  // namespace
 }  // namespace graspsim::serve
+
+namespace graspsim::serve {
+namespace {
+
+// a two-hand scene: the second hand's point, tilt and grip are set apart from the first's
+TEST(ServerOnTwoHands, SetsTheSecondHandsApproachAndGripApartFromTheFirst) {
+  testing::Served served(testing::kScenes + "beam_two_hands.yaml");
+  httplib::Client c = served.Client();
+  const nlohmann::json s = JsonOf(c.Get("/api/scene"));
+  ASSERT_TRUE(s["second_hand"].is_object()) << s.dump().substr(0, 400);
+  EXPECT_EQ(s["second_hand"]["hand"]["side"], "left");
+  EXPECT_EQ(s["hand"]["side"], "right");
+  EXPECT_EQ(s["second_hand"]["grip"], "Cylindrical Power Grip");
+  EXPECT_EQ(s["second_hand"]["grips"].size(), 9u);
+  // the scene's points: the first at x = +250 mm, the second its mirror image
+  EXPECT_NEAR(s["approach"]["snapped"][0].get<double>(), 0.25, 1e-6);
+  EXPECT_NEAR(s["second_hand"]["approach"]["snapped"][0].get<double>(), -0.25, 1e-6);
+
+  // the second hand's point, tilted about y: only the second hand's approach changes
+  const nlohmann::json a = JsonOf(c.Post(
+      "/api/approach", R"({"point": [-0.2, 0.0, 0.03], "tilt_deg": [0, 15], "hand": "second"})",
+      "application/json"));
+  ASSERT_TRUE(a.contains("approach")) << a.dump();
+  EXPECT_EQ(a["hand"], "second");
+  EXPECT_NEAR(a["approach"]["snapped"][0].get<double>(), -0.2, 1e-6);
+  EXPECT_NEAR(a["approach"]["snapped"][2].get<double>(), 0.02, 1e-6);  // snapped onto the top face
+  EXPECT_NEAR(a["approach"]["tilt_deg"][1].get<double>(), 15, 1e-9);
+  EXPECT_NEAR(-a["approach"]["arrow"][2].get<double>(), std::cos(15 * M_PI / 180), 1e-9);
+  const nlohmann::json after = JsonOf(c.Get("/api/scene"));
+  EXPECT_NEAR(after["second_hand"]["approach"]["snapped"][0].get<double>(), -0.2, 1e-6);
+  EXPECT_NEAR(after["second_hand"]["approach"]["tilt_deg"][1].get<double>(), 15, 1e-9);
+  EXPECT_NEAR(after["approach"]["snapped"][0].get<double>(), 0.25, 1e-6);
+  EXPECT_NEAR(after["approach"]["tilt_deg"][1].get<double>(), 0, 1e-12);
+
+  // the second hand's grip
+  EXPECT_EQ(JsonOf(c.Post("/api/grip", R"({"name": "tip pinch", "hand": "second"})",
+                          "application/json"))["grip"],
+            "Tip Pinch");
+  const nlohmann::json grips = JsonOf(c.Get("/api/scene"));
+  EXPECT_EQ(grips["second_hand"]["grip"], "Tip Pinch");
+  EXPECT_EQ(grips["grip"], "Cylindrical Power Grip");
+  // and its size
+  EXPECT_EQ(JsonOf(c.Post("/api/hand", R"({"size": "p5_female", "hand": "second"})",
+                          "application/json"))["hand"]["size"],
+            "p5_female");
+  EXPECT_EQ(JsonOf(c.Get("/api/scene"))["hand"]["size"], "p50_male");
+
+  // both open hands where their approaches start, each above its point
+  const nlohmann::json h = JsonOf(c.Get("/api/hand/start"));
+  ASSERT_TRUE(h.contains("second_hand")) << h.dump().substr(0, 300);
+  EXPECT_GT(h["second_hand"]["triangles"].size(), 1000u);
+  EXPECT_GT(h["palm_pose"]["position"][0].get<double>(), 0.1);
+  EXPECT_LT(h["second_palm_pose"]["position"][0].get<double>(), -0.1);
+  EXPECT_GT(h["second_palm_pose"]["position"][2].get<double>(), 0.02);
+
+  // pairs take a sample count: a time budget alone is refused with the library's message
+  const httplib::Result timed = c.Post("/api/plan", R"({"time_s": 2})", "application/json");
+  ASSERT_TRUE(timed);
+  EXPECT_EQ(timed->status, 422) << timed->body;
+}
+
+TEST(ServerOnTwoHands, RefusesTheSecondHandOfAOneHandSceneWith409) {
+  testing::Served served(testing::kScenes + "cylinder.yaml");
+  httplib::Client c = served.Client();
+  EXPECT_TRUE(JsonOf(c.Get("/api/scene"))["second_hand"].is_null());
+  EXPECT_FALSE(JsonOf(c.Get("/api/hand/start")).contains("second_hand"));
+  for (const auto& [path, body] : std::vector<std::pair<std::string, std::string>>{
+           {"/api/approach", R"({"point": [0.005, 0, 0.15], "hand": "second"})"},
+           {"/api/grip", R"({"name": "Tip Pinch", "hand": "second"})"},
+           {"/api/hand", R"({"side": "left", "hand": "second"})"}}) {
+    const httplib::Result r = c.Post(path, body, "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 409) << path;
+    EXPECT_NE(JsonOf(r)["error"].get<std::string>().find("no second_hand"), std::string::npos) << r->body;
+  }
+  // the one hand is as it was
+  EXPECT_EQ(JsonOf(c.Get("/api/scene"))["grip"], "Spherical Grip");
+}
+
+}  // namespace
+}  // namespace graspsim::serve

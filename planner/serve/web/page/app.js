@@ -10,6 +10,9 @@ const $ = (id) => document.getElementById(id);
 // what the tests read (window.graspsim.state) and call (project)
 const state = {
   ready: false, colour: 'none', approach: null, grip: '', side: 'right', size: '',
+  second: null,        // a two-hand scene: { approach, grip, side, size } of its second hand
+  active: 'first',     // the hand that clicks, drags and the tilt sliders set
+  look: 'links',       // the grasp's hand as its link shapes or its skin
   plan: { state: 'idle' }, grasps: [], selected: null, shake: null, replaying: false,
   saved: null, error: '',
 };
@@ -43,6 +46,10 @@ scene3.background = new THREE.Color(0xe9ecf1);
 const camera = new THREE.PerspectiveCamera(35, 1, 0.001, 100);
 camera.up.set(0, 0, 1);
 const controls = new OrbitControls(camera, renderer.domElement);
+// drawn on demand (software WebGL in the tests: a frame of a skinned hand is not free)
+let dirty = true;
+const redraw = () => { dirty = true; };
+controls.addEventListener('change', redraw);
 scene3.add(new THREE.HemisphereLight(0xffffff, 0x8890a0, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.8);
 sun.position.set(1, -2, 3);
@@ -56,10 +63,13 @@ const colourMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roug
                                                          side: THREE.DoubleSide });
 const skinMaterial = new THREE.MeshStandardMaterial({ color: 0xe3b799, roughness: 0.7 });
 let partMesh = null, colourMesh = null, replayPart = null;
-const approachGroup = new THREE.Group();
+const approachGroup = new THREE.Group();         // the first hand's arrow and start hand
+const secondApproachGroup = new THREE.Group();   // the second hand's
+const approachGroups = { first: approachGroup, second: secondApproachGroup };
+const arrowColours = { first: 0xd42020, second: 0x1d5fd0 };
 const suggestionGroup = new THREE.Group();
 const handGroup = new THREE.Group();
-partGroup.add(approachGroup, suggestionGroup, handGroup);
+partGroup.add(approachGroup, secondApproachGroup, suggestionGroup, handGroup);
 let scale = 0.1;  // m: the part's size, for glyphs
 
 function resize() {
@@ -67,6 +77,7 @@ function resize() {
   renderer.setSize(w, h);
   camera.aspect = w / h;
   camera.updateProjectionMatrix();
+  redraw();
 }
 window.addEventListener('resize', resize);
 
@@ -102,6 +113,7 @@ function arrow(tip, dir, length, colour) {
 function render() {
   controls.update();
   renderer.render(scene3, camera);
+  dirty = false;
 }
 
 // ---- scene ---------------------------------------------------------------------------------------
@@ -155,10 +167,24 @@ async function loadScene() {
   $('size').value = info.hand.size;
   if (info.planner.time_s) $('time-budget').value = info.planner.time_s;
   await loadGrips(info.grip);
-  if (info.approach) {
-    showApproach(info.approach);
-    showStartHand().catch(() => {});
+  if (info.second_hand) {
+    // a two-hand scene: the second hand's point, tilt and grip; pairs plan with a sample count
+    const h = info.second_hand;
+    state.second = { approach: null, grip: h.grip, side: h.hand.side, size: h.hand.size };
+    $('pick-hand-row').hidden = false;
+    $('second-approach-point').hidden = false;
+    $('second-hand-row').hidden = false;
+    $('second-hand-side').textContent = `${h.hand.side}, ${h.hand.size || 'model size'}`;
+    $('second-grip').innerHTML = h.grips.map((g) => `<option>${g}</option>`).join('');
+    $('second-grip').value = h.grip;
+    $('time-budget-label').hidden = true;
+    $('samples-label').hidden = false;
+    if (info.planner.grasps) $('samples').value = info.planner.grasps;
+    if (h.approach) showApproach(h.approach, 'second');
   }
+  if (info.approach) showApproach(info.approach, 'first');
+  if (info.approach) showStartHand().catch(() => {});
+  redraw();
   const status = info.plan;
   state.plan = status;
 }
@@ -185,6 +211,13 @@ async function chooseGrip(name) {
   if (state.approach) showStartHand().catch(() => {});
 }
 
+async function chooseSecondGrip(name) {
+  const r = await api('POST', '/api/grip', { name, hand: 'second' });
+  state.second.grip = r.grip;
+  $('second-grip').value = r.grip;
+  showStartHand().catch(() => {});
+}
+
 async function chooseHand() {
   const body = { side: $('side').value };
   if ($('size').value) body.size = $('size').value;
@@ -205,6 +238,7 @@ async function chooseColour(method) {
   if (colourMesh) { partGroup.remove(colourMesh); colourMesh = null; }
   $('legend').hidden = method === 'none';
   $('suggestions').innerHTML = '';
+  redraw();
   if (method === 'none') { partMesh.visible = true; return; }
   $('message').textContent = `colouring (${method})...`;
   const c = colourCache[method] || (colourCache[method] = await api('GET', `/api/color/${method}`));
@@ -228,80 +262,218 @@ async function chooseColour(method) {
     b.addEventListener('click', () => setApproach(s.point));
     $('suggestions').appendChild(b);
   });
+  redraw();
 }
 
 // ---- approach ------------------------------------------------------------------------------------
 
-function showApproach(a) {
-  state.approach = a;
-  clear(approachGroup);
-  approachGroup.add(arrow(a.snapped, a.arrow, scale * 0.6, 0xd42020));
+const approachOf = (which) => (which === 'second' ? state.second.approach : state.approach);
+const arrowLength = () => scale * 0.6;
+
+// the arrow of one hand: into the part at `tip`, along `dir`; a ball at its tail is the handle
+// that tilts it (dragged over the sphere of the arrow's length about the tip)
+function drawArrow(which, tip, dir) {
+  const group = approachGroups[which];
+  for (const name of ['arrow', 'handle', 'point']) {
+    const old = group.getObjectByName(name);
+    if (old) { group.remove(old); old.traverse((o) => o.geometry && o.geometry.dispose()); }
+  }
+  const colour = arrowColours[which];
+  const a = arrow(tip, dir, arrowLength(), colour);
+  a.name = 'arrow';
   const dot = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.015, 16, 12),
-                             new THREE.MeshStandardMaterial({ color: 0xd42020 }));
-  dot.position.set(...a.snapped);
-  approachGroup.add(dot);
-  $('approach-point').textContent = `point (${a.snapped.map((v) => (v * 1000).toFixed(1)).join(', ')}) mm, ` +
-    `tilt ${a.tilt_deg.map((v) => v.toFixed(0)).join(', ')} deg`;
-  $('tilt-a').value = a.tilt_deg[0]; $('tilt-a-out').textContent = a.tilt_deg[0].toFixed(0);
-  $('tilt-b').value = a.tilt_deg[1]; $('tilt-b-out').textContent = a.tilt_deg[1].toFixed(0);
+                             new THREE.MeshStandardMaterial({ color: colour }));
+  dot.position.set(...tip);
+  dot.name = 'point';
+  const handle = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.035, 20, 14),
+                                new THREE.MeshStandardMaterial({ color: colour, emissive: 0x331111 }));
+  handle.position.set(...tip).addScaledVector(new THREE.Vector3(...dir).normalize(), -arrowLength());
+  handle.name = 'handle';
+  handle.userData.which = which;
+  group.add(a, dot, handle);
+  redraw();
 }
 
-async function setApproach(point) {
-  const tilt = [Number($('tilt-a').value), Number($('tilt-b').value)];
-  const r = await api('POST', '/api/approach', { point, tilt_deg: tilt });
+function showSliders(tilt) {
+  $('tilt-a').value = tilt[0]; $('tilt-a-out').textContent = Number(tilt[0]).toFixed(0);
+  $('tilt-b').value = tilt[1]; $('tilt-b-out').textContent = Number(tilt[1]).toFixed(0);
+}
+
+function showApproach(a, which = 'first') {
+  if (which === 'second') state.second.approach = a; else state.approach = a;
+  drawArrow(which, a.snapped, a.arrow);
+  const text = `point (${a.snapped.map((v) => (v * 1000).toFixed(1)).join(', ')}) mm, ` +
+    `tilt ${a.tilt_deg.map((v) => v.toFixed(0)).join(', ')} deg`;
+  if (which === 'second') $('second-approach-point').textContent = `second hand: ${text}`;
+  else $('approach-point').textContent = (state.second ? 'first hand: ' : '') + text;
+  if (which === state.active) showSliders(a.tilt_deg);
+}
+
+async function setApproach(point, which = state.active,
+                           tilt = [Number($('tilt-a').value), Number($('tilt-b').value)]) {
+  const body = { point, tilt_deg: tilt };
+  if (which === 'second') body.hand = 'second';
+  const r = await api('POST', '/api/approach', body);
   clear(handGroup);  // a new approach: the grasp shown no longer belongs to it
   state.selected = null;
   stopReplay();
-  showApproach(r.approach);
+  showApproach(r.approach, which);
   showStartHand().catch(() => {});
 }
 
-// the open hand where the planner starts its approach (see-through)
+// the tilt [about x, about y] (degrees) that turns the untilted direction u into v, as the
+// planner tilts (d = Ry(b) Rx(a) u, planner::TiltApproach): b from the x components (Rx keeps
+// x), then a from the y-z angles; of the two solutions the smaller, null when none is within
+// the sliders' +-80 degrees
+function solveTilt(u, v) {
+  const R = Math.hypot(v[0], v[2]);
+  const phi = Math.atan2(v[2], v[0]);
+  const wrap = (t) => Math.atan2(Math.sin(t), Math.cos(t));
+  const c = Math.acos(Math.max(-1, Math.min(1, R > 1e-12 ? u[0] / R : 0)));
+  let best = null;
+  for (const bb of [c - phi, -c - phi]) {
+    const b = wrap(bb);
+    // w = Ry(-b) v
+    const w = [Math.cos(b) * v[0] - Math.sin(b) * v[2], v[1], Math.sin(b) * v[0] + Math.cos(b) * v[2]];
+    const a = wrap(Math.atan2(w[2], w[1]) - Math.atan2(u[2], u[1]));
+    const deg = [a * 180 / Math.PI, b * 180 / Math.PI];
+    if (Math.max(Math.abs(deg[0]), Math.abs(deg[1])) > 80) continue;
+    if (!best || Math.hypot(...deg) < Math.hypot(...best)) best = deg;
+  }
+  return best;
+}
+
+// the direction Ry(b) Rx(a) u (tilt in degrees), as planner::TiltApproach
+function tiltDirection(u, tilt) {
+  const a = tilt[0] * Math.PI / 180, b = tilt[1] * Math.PI / 180;
+  const r = [u[0], Math.cos(a) * u[1] - Math.sin(a) * u[2], Math.sin(a) * u[1] + Math.cos(a) * u[2]];
+  return [Math.cos(b) * r[0] + Math.sin(b) * r[2], r[1], -Math.sin(b) * r[0] + Math.cos(b) * r[2]];
+}
+
+// the open hands where the planner starts their approach (see-through)
 const ghostSkin = new THREE.MeshStandardMaterial({ color: 0xe3b799, transparent: true, opacity: 0.35,
                                                    depthWrite: false });
 async function showStartHand() {
   if (!state.grip) return;
   const h = await api('GET', '/api/hand/start');
-  const old = approachGroup.getObjectByName('start-hand');
-  if (old) { approachGroup.remove(old); old.geometry.dispose(); }
-  const m = new THREE.Mesh(geometry(h.hand), ghostSkin);
-  m.name = 'start-hand';
-  m.visible = !state.selected;
-  approachGroup.add(m);
+  const meshes = { first: h.hand, second: h.second_hand };
+  for (const which of ['first', 'second']) {
+    const group = approachGroups[which];
+    const old = group.getObjectByName('start-hand');
+    if (old) { group.remove(old); old.geometry.dispose(); }
+    if (!meshes[which]) continue;
+    const m = new THREE.Mesh(geometry(meshes[which]), ghostSkin);
+    m.name = 'start-hand';
+    m.visible = !state.selected;
+    group.add(m);
+  }
+  redraw();
 }
 
-function pickPart(event) {
+function rayAt(event) {
   const rect = renderer.domElement.getBoundingClientRect();
   const ndc = new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1,
                                 -((event.clientY - rect.top) / rect.height) * 2 + 1);
   const ray = new THREE.Raycaster();
   ray.setFromCamera(ndc, camera);
+  return ray;
+}
+
+function pickPart(event) {
   const target = colourMesh || partMesh;
-  const hit = ray.intersectObject(target, false)[0];
+  const hit = rayAt(event).intersectObject(target, false)[0];
   if (!hit) return;
   const p = partGroup.worldToLocal(hit.point.clone());
   setApproach([p.x, p.y, p.z]).catch(() => {});
 }
 
+// dragging an arrow's handle: the pointer's ray meets the sphere of the arrow's length about the
+// snapped point (or, missing it, the sphere's point nearest the ray); the arrow follows live and
+// the sliders with it, and letting go sets the approach with that tilt
+let drag = null;
+
+function startDrag(event) {
+  const handles = Object.values(approachGroups).map((g) => g.getObjectByName('handle')).filter(Boolean)
+    .filter((h) => h.visible);
+  const hit = rayAt(event).intersectObjects(handles, false)[0];
+  if (!hit) return false;
+  const which = hit.object.userData.which;
+  const a = approachOf(which);
+  if (!a) return false;
+  drag = { which, a, tilt: a.tilt_deg.slice(), centre: partGroup.localToWorld(new THREE.Vector3(...a.snapped)) };
+  if (which !== state.active) setActive(which);
+  controls.enabled = false;
+  return true;
+}
+
+function moveDrag(event) {
+  const ray = rayAt(event).ray;
+  const sphere = new THREE.Sphere(drag.centre, arrowLength() * partGroup.getWorldScale(new THREE.Vector3()).x);
+  let p = ray.intersectSphere(sphere, new THREE.Vector3());
+  if (!p) {
+    const q = ray.closestPointToPoint(drag.centre, new THREE.Vector3());
+    p = drag.centre.clone().add(q.sub(drag.centre).setLength(sphere.radius));
+  }
+  const tail = partGroup.worldToLocal(p.clone());
+  const d = new THREE.Vector3(...drag.a.snapped).sub(tail).normalize();
+  const n = new THREE.Vector3(...drag.a.normal);
+  if (d.dot(n) > -0.05) return;  // the arrow would point out of the part
+  const tilt = solveTilt(n.clone().negate().toArray(), d.toArray());
+  if (!tilt) return;
+  drag.tilt = tilt;
+  drawArrow(drag.which, drag.a.snapped, d.toArray());
+  showSliders(tilt.map((v) => Math.round(v)));
+}
+
+function endDrag() {
+  const { which, a, tilt } = drag;
+  drag = null;
+  controls.enabled = true;
+  setApproach(a.snapped, which, tilt.map((v) => Math.round(v))).catch(() => {
+    drawArrow(which, a.snapped, a.arrow);  // refused (422): back to the arrow the server has
+    showSliders(a.tilt_deg);
+  });
+}
+
+function setActive(which) {
+  state.active = which;
+  for (const r of document.querySelectorAll('input[name=pick-hand]')) r.checked = r.value === which;
+  const a = approachOf(which);
+  showSliders(a ? a.tilt_deg : [0, 0]);
+}
+
 let down = null;
-renderer.domElement.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+// (capture: before OrbitControls' own listener, which must not start turning the view)
+renderer.domElement.addEventListener('pointerdown', (e) => {
+  if (startDrag(e)) { down = null; e.stopImmediatePropagation(); renderer.domElement.setPointerCapture(e.pointerId); return; }
+  down = [e.clientX, e.clientY];
+}, true);
+renderer.domElement.addEventListener('pointermove', (e) => { if (drag) moveDrag(e); });
 renderer.domElement.addEventListener('pointerup', (e) => {
+  if (drag) { endDrag(); return; }
   if (down && Math.hypot(e.clientX - down[0], e.clientY - down[1]) < 4) pickPart(e);
   down = null;
 });
 
 for (const id of ['tilt-a', 'tilt-b']) {
   $(id).addEventListener('input', () => { $(`${id}-out`).textContent = $(id).value; });
-  $(id).addEventListener('change', () => { if (state.approach) setApproach(state.approach.snapped).catch(() => {}); });
+  $(id).addEventListener('change', () => {
+    const a = approachOf(state.active);
+    if (a) setApproach(a.snapped).catch(() => {});
+  });
 }
+for (const r of document.querySelectorAll('input[name=pick-hand]'))
+  r.addEventListener('change', () => setActive(r.value));
 
 // ---- plan ----------------------------------------------------------------------------------------
 
 let polling = null;
 
 async function startPlan() {
-  const time_s = Number($('time-budget').value);
-  state.plan = await api('POST', '/api/plan', { time_s });
+  // pairs of a two-hand scene plan a sample count per hand (the library takes no time budget
+  // for them)
+  const body = state.second ? { grasps: Number($('samples').value) } : { time_s: Number($('time-budget').value) };
+  state.plan = await api('POST', '/api/plan', body);
   $('plan').disabled = true;
   $('cancel').disabled = false;
   showPlan(state.plan);
@@ -313,7 +485,8 @@ function showPlan(p) {
   $('plan-status').textContent = `${p.state}: ${p.samples} samples, ${p.force_closure} force closure, ` +
     `${p.usable} usable, best epsilon ${eps}, ${p.seconds.toFixed(1)} s` +
     (p.error ? `\n${p.error}` : '') + (p.summary && p.summary.diagnosis ? `\n${p.summary.diagnosis}` : '');
-  $('plan-progress').value = p.time_s ? Math.min(1, p.seconds / p.time_s) : 0;
+  $('plan-progress').value = p.time_s ? Math.min(1, p.seconds / p.time_s)
+    : p.grasps ? Math.min(1, p.samples / p.grasps) : 0;
 }
 
 async function pollPlan() {
@@ -344,13 +517,19 @@ async function loadGrasps() {
 
 async function showGrasp(id) {
   stopReplay();
-  const [g, h] = await Promise.all([api('GET', `/api/grasps/${id}`), api('GET', `/api/grasps/${id}/hand`)]);
+  const look = $('skin').checked ? 'skin' : 'hand';
+  const [g, h] = await Promise.all([api('GET', `/api/grasps/${id}`), api('GET', `/api/grasps/${id}/${look}`)]);
   state.selected = g;
+  state.look = h.look;
   state.shake = null;
-  const ghost = approachGroup.getObjectByName('start-hand');
-  if (ghost) ghost.visible = false;  // the grasp's hand replaces the start pose
+  state.handTriangles = h.hand.triangles.length / 3 + (h.second_hand ? h.second_hand.triangles.length / 3 : 0);
+  for (const group of Object.values(approachGroups)) {
+    const ghost = group.getObjectByName('start-hand');
+    if (ghost) ghost.visible = false;  // the grasp's hands replace the start poses
+  }
   clear(handGroup);
   handGroup.add(new THREE.Mesh(geometry(h.hand), skinMaterial));
+  if (h.second_hand) handGroup.add(new THREE.Mesh(geometry(h.second_hand), skinMaterial));
   const cone = Math.atan(g.mu);
   for (const c of g.contact_points) {
     const ball = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.012, 12, 10),
@@ -370,9 +549,13 @@ async function showGrasp(id) {
   for (const tr of $('grasps').tBodies[0].rows) tr.classList.toggle('selected', Number(tr.dataset.id) === id);
   $('grasp-detail').textContent = `grasp ${g.id} (${g.grip}, roll ${g.roll_deg.toFixed(0)} deg): epsilon ${g.epsilon.toFixed(4)}, ` +
     `${g.contact_points.length} contacts, mu ${g.mu} (cones ${g.cone_half_angle_deg.toFixed(1)} deg), ` +
-    `palm gap ${g.palm_gap_mm.toFixed(1)} mm` + (g.shake ? `\nshake: ${g.shake.verdict}` : '');
-  $('shake').disabled = false;
+    `palm gap ${g.palm_gap_mm.toFixed(1)} mm` +
+    (g.pair ? `\npair of first-hand sample ${g.pair.first.id} and second-hand sample ${g.pair.second.id}, ` +
+              `hands ${g.pair.hand_gap_mm.toFixed(1)} mm apart` : '') +
+    (g.shake ? `\nshake: ${g.shake.verdict}` : '');
+  $('shake').disabled = !!g.pair;  // pairs are not shaken (as graspsim shake)
   $('replay').disabled = true;
+  redraw();
   $('replay-time').disabled = true;
   $('shake-status').textContent = '';
 }
@@ -416,6 +599,7 @@ function showFrame(t) {
   $('replay-time').value = t;
   state.replayFrame = k;
   $('replay').textContent = `Replay (${phase.name} ${t.toFixed(2)} s)`;
+  redraw();
 }
 
 function startReplay() {
@@ -429,6 +613,7 @@ function stopReplay() {
   if (partMesh) partMesh.visible = !colourMesh;
   if (colourMesh) colourMesh.visible = true;
   $('replay').textContent = 'Replay';
+  redraw();
 }
 
 function tick() {
@@ -438,7 +623,7 @@ function tick() {
     showFrame(Math.min(t, end));
     if (t >= end) state.replaying = false;
   }
-  render();
+  if (dirty) render();
   requestAnimationFrame(tick);
 }
 
@@ -457,6 +642,8 @@ for (const r of document.querySelectorAll('input[name=colour]'))
   r.addEventListener('change', () => chooseColour(r.value).catch(() => {}));
 $('side').addEventListener('change', () => chooseHand().catch(() => {}));
 $('size').addEventListener('change', () => chooseHand().catch(() => {}));
+$('second-grip').addEventListener('change', () => chooseSecondGrip($('second-grip').value).catch(() => {}));
+$('skin').addEventListener('change', () => { if (state.selected) showGrasp(state.selected.id).catch(() => {}); });
 $('plan').addEventListener('click', () => startPlan().catch(() => {}));
 $('cancel').addEventListener('click', () => api('POST', '/api/plan/cancel').catch(() => {}));
 $('shake').addEventListener('click', () => shake().catch(() => {}));
@@ -466,6 +653,15 @@ $('save').addEventListener('click', () => save().catch(() => {}));
 
 window.graspsim = {
   state,
+  solveTilt,
+  tiltDirection,
+  // CSS pixel position of a hand's arrow handle (the ball a drag tilts the arrow by)
+  handle(which = 'first') {
+    const h = approachGroups[which].getObjectByName('handle');
+    const p = h.getWorldPosition(new THREE.Vector3()).project(camera);
+    const rect = renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + (p.x + 1) / 2 * rect.width, y: rect.top + (1 - p.y) / 2 * rect.height };
+  },
   // CSS pixel position (page coordinates) of a part-frame point, for tests that click it
   project(p_P) {
     const p = partGroup.localToWorld(new THREE.Vector3(...p_P)).project(camera);
