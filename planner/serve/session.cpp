@@ -291,7 +291,8 @@ struct Session::Impl {
     if (!scene.second_hand) return nullptr;
     const planner::SceneSpec s = HandScene(true);
     json grips = json::array();
-    for (const hand::Grip& g : app::SceneHand(s).grips()) grips.push_back(g.name);
+    const hand::HandModel hand = app::SceneHand(s);  // (kept: grips() refers into it)
+    for (const hand::Grip& g : hand.grips()) grips.push_back(g.name);
     return {{"hand", HandJson(s)}, {"grip", s.grip}, {"grips", grips},
             {"approach", ApproachJson(s)}};
   }
@@ -510,6 +511,9 @@ struct Session::Impl {
     if (c.seed) s.planner.seed = *c.seed;
     s.planner.threads = threads;
     s.shake.enabled = false;  // the page shakes the grasp the user picks
+    if (s.second_hand && !s.planner.grasps)
+      throw ApiError(422, "grasps: required for a two-hand scene (pairs plan a sample count per "
+                          "hand; a time budget alone is not enough)");
     try {
       planner::RequireForPlanning(s);
       (void)app::ScenePlanRequest(s, meshes, app::SceneHand(s));

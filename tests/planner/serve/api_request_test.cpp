@@ -100,7 +100,7 @@ TEST(ParseApiRequest, RefusesMalformedBodiesWith400NamingTheKey) {
   EXPECT_EQ(Refusal("POST", "/api/approach", R"({"point": [0, 0, 0], "tilt_deg": [95, 0]})").second,
             "tilt_deg[0]: expected a number in [-90, 90] (was 95)");
   EXPECT_EQ(Refusal("POST", "/api/approach", R"({"pint": [0, 0, 0]})").second,
-            "unknown key \"pint\" (expected point, tilt_deg)");
+            "unknown key \"pint\" (expected hand, point, tilt_deg)");
   EXPECT_EQ(Refusal("POST", "/api/plan", R"({"time_s": 0})").second,
             "time_s: expected a number in (0, 3600] (was 0)");
   EXPECT_EQ(Refusal("POST", "/api/plan", R"({"grasps": 2.5})").second,
