@@ -49,6 +49,34 @@ YAML::Node Section(YAML::Node root, const char* key) {
   return root[key];
 }
 
+// one hand's choices: side, size and hand file into `hand` (the hand section, or second_hand),
+// grip and approach into `owner` (the scene, or second_hand)
+void WriteHand(YAML::Node hand, YAML::Node owner, const HandChoices& c, double unit,
+               const fs::path& from, const fs::path& to) {
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  Rebase(hand["file"], from, to);
+  hand["side"] = c.side == hand::Side::kLeft ? "left" : "right";
+  if (!c.percentile.empty()) {
+    hand["size"] = c.percentile;
+  } else if (c.length_m || c.breadth_m) {
+    YAML::Node size(YAML::NodeType::Map);
+    if (c.length_m) size["hand_length_mm"] = Num(*c.length_m * 1e3);
+    if (c.breadth_m) size["hand_breadth_mm"] = Num(*c.breadth_m * 1e3);
+    hand["size"] = size;
+  } else {
+    hand.remove("size");
+  }
+  if (!c.grip.empty()) owner["grip"] = c.grip;
+
+  YAML::Node approach(YAML::NodeType::Map);
+  approach["point"] = FlowList({c.p_PA.x() / unit, c.p_PA.y() / unit, c.p_PA.z() / unit});
+  if (c.direction_P)
+    approach["direction"] = FlowList({c.direction_P->x(), c.direction_P->y(), c.direction_P->z()});
+  else
+    approach["tilt_deg"] = FlowList({c.tilt.x() * kRadToDeg, c.tilt.y() * kRadToDeg});
+  owner["approach"] = approach;
+}
+
 }  // namespace
 
 std::string RewriteScene(const std::string& yaml_text, const std::string& name_for_messages,
@@ -62,7 +90,6 @@ std::string RewriteScene(const std::string& yaml_text, const std::string& name_f
   }
   if (!root.IsMap()) throw InputError(name_for_messages + ": expected a mapping of scene keys");
   const double unit = MetresPerUnit(units);
-  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
   if (!c.name.empty()) root["name"] = c.name;
   const fs::path from(from_dir), to(to_dir);
@@ -72,25 +99,9 @@ std::string RewriteScene(const std::string& yaml_text, const std::string& name_f
       if (o.IsMap()) Rebase(o["mesh"], from, to);
   if (root["output"] && root["output"].IsMap()) Rebase(root["output"]["dir"], from, to);
 
-  YAML::Node hand = Section(root, "hand");
-  Rebase(hand["file"], from, to);
-  hand["side"] = c.side == hand::Side::kLeft ? "left" : "right";
-  if (!c.percentile.empty()) {
-    hand["size"] = c.percentile;
-  } else if (c.length_m || c.breadth_m) {
-    YAML::Node size(YAML::NodeType::Map);
-    if (c.length_m) size["hand_length_mm"] = Num(*c.length_m * 1e3);
-    if (c.breadth_m) size["hand_breadth_mm"] = Num(*c.breadth_m * 1e3);
-    hand["size"] = size;
-  } else {
-    hand.remove("size");
-  }
-  if (!c.grip.empty()) root["grip"] = c.grip;
-
-  YAML::Node approach(YAML::NodeType::Map);
-  approach["point"] = FlowList({c.p_PA.x() / unit, c.p_PA.y() / unit, c.p_PA.z() / unit});
-  approach["tilt_deg"] = FlowList({c.tilt.x() * kRadToDeg, c.tilt.y() * kRadToDeg});
-  root["approach"] = approach;
+  WriteHand(Section(root, "hand"), root, c, unit, from, to);
+  if (c.second_hand && root["second_hand"] && root["second_hand"].IsMap())
+    WriteHand(root["second_hand"], root["second_hand"], *c.second_hand, unit, from, to);
 
   YAML::Node planner = Section(root, "planner");
   planner["seed"] = c.seed;

@@ -555,6 +555,10 @@ struct Session::Impl {
       const std::lock_guard<std::mutex> lock(mutex);
       samples.store(result->result.summary.samples);
       seconds.store(result->result.summary.seconds);
+      // the final counts (a two-hand plan counts pairs, which the live counts do not see)
+      counts->force_closure.store(result->result.summary.force_closure);
+      counts->usable.store(result->result.summary.usable);
+      if (result->result.summary.best_epsilon) counts->best_epsilon.store(*result->result.summary.best_epsilon);
       state = result->result.summary.interrupted ? "cancelled" : "done";
       planned = std::move(result);
       skin_bodies.clear();
@@ -713,17 +717,23 @@ struct Session::Impl {
     // the scene with the session's choices, its paths relative to the output folder
     planner::SceneChoices choices;
     choices.name = s.name;
-    choices.side = s.hand.choice.side;
-    choices.percentile = s.hand.percentile;
-    if (s.hand.percentile.empty()) {
-      choices.length_m = s.hand.choice.length_m;
-      choices.breadth_m = s.hand.choice.breadth_m;
-    }
-    choices.grip = s.grip;
-    // a suggestion or an explicit direction is saved as the point and tilt it resolves to
-    const json approach = ApproachJson(s);
-    choices.p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
-    choices.tilt = s.approach->tilt;
+    // one hand's side, size, grip and approach; a suggestion is saved as the point it resolves
+    // to, an explicit direction as it is
+    const auto hand_choices = [this](const planner::SceneSpec& h, planner::HandChoices& out) {
+      out.side = h.hand.choice.side;
+      out.percentile = h.hand.percentile;
+      if (h.hand.percentile.empty()) {
+        out.length_m = h.hand.choice.length_m;
+        out.breadth_m = h.hand.choice.breadth_m;
+      }
+      out.grip = h.grip;
+      const json approach = ApproachJson(h);
+      out.p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
+      out.tilt = h.approach->tilt;
+      out.direction_P = h.approach->direction_P;
+    };
+    hand_choices(s, choices);
+    if (s.second_hand) hand_choices(app::SecondHandScene(s), choices.second_hand.emplace());
     choices.seed = s.planner.seed;
     if (plan) {
       choices.grasps = plan->result.summary.samples;  // the samples done: plan reproduces them

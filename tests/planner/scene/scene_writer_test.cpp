@@ -100,6 +100,49 @@ TEST(RewriteScene, ReplacesASuggestedApproachAndKeepsATimeBudgetWhenNoCountIsGiv
   EXPECT_EQ(s.part.mesh, mesh);  // absolute paths stay
 }
 
+TEST(RewriteScene, WritesTheSecondHandsChoicesAndKeepsItsPairingKeys) {
+  sim::testing::TempDir out;
+  const std::string from = kScenes + "tunnel_console_two_hands.yaml";
+  const SceneSpec original = LoadScene(from);
+  SceneChoices c = Choices();
+  c.name = "tunnel_console_two_hands";
+  c.percentile.clear();
+  c.length_m = 0.189;
+  c.breadth_m = 0.087;
+  c.grip = "Cylindrical Power Grip";
+  c.p_PA = original.approach->p_PA;
+  c.direction_P = original.approach->direction_P;  // the first hand keeps its explicit direction
+  HandChoices& second = c.second_hand.emplace();
+  second.side = hand::Side::kLeft;
+  second.percentile = "p95_male";
+  second.grip = "Tip Pinch";
+  second.p_PA = {0.25, -0.1, 0.148};
+  second.tilt = {0, 12 * M_PI / 180};
+  const std::string path = out.Write(
+      "scene.yaml", RewriteScene(sim::ReadWholeFile(from), from, original.units, c, kScenes, out.path()));
+  const SceneSpec s = LoadScene(path);
+  ASSERT_TRUE(s.approach && s.approach->direction_P);
+  EXPECT_TRUE(s.approach->direction_P->isApprox(*original.approach->direction_P, 1e-12));
+  EXPECT_LT(s.approach->direction_P->z(), 0);
+  ASSERT_TRUE(s.second_hand);
+  EXPECT_EQ(s.second_hand->hand.choice.side, hand::Side::kLeft);
+  EXPECT_EQ(s.second_hand->hand.percentile, "p95_male");
+  EXPECT_EQ(s.second_hand->grip, "Tip Pinch");
+  EXPECT_TRUE(s.second_hand->approach.p_PA.isApprox(Eigen::Vector3d(0.25, -0.1, 0.148), 1e-12));
+  EXPECT_FALSE(s.second_hand->approach.direction_P);
+  EXPECT_NEAR(s.second_hand->approach.tilt.y(), 12 * M_PI / 180, 1e-12);
+  // the pairing keys stay
+  EXPECT_EQ(s.second_hand->pairs.candidates, original.second_hand->pairs.candidates);
+  EXPECT_EQ(s.second_hand->pairs.refine, original.second_hand->pairs.refine);
+  // without second-hand choices the section is left as it was
+  c.second_hand.reset();
+  const SceneSpec kept = LoadScene(out.Write(
+      "kept.yaml", RewriteScene(sim::ReadWholeFile(from), from, original.units, c, kScenes, out.path())));
+  ASSERT_TRUE(kept.second_hand && kept.second_hand->approach.direction_P);
+  EXPECT_TRUE(kept.second_hand->approach.direction_P->isApprox(*original.second_hand->approach.direction_P, 1e-12));
+  EXPECT_EQ(kept.second_hand->grip, "Cylindrical Power Grip");
+}
+
 TEST(RewriteScene, RefusesTextThatIsNotAMappingNamingTheFile) {
   try {
     RewriteScene("- just\n- a list\n", "list.yaml", LengthUnit::kMetre, Choices(), ".", ".");

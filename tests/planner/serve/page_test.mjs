@@ -4,7 +4,9 @@
 //   node --test tests/planner/serve/page_test.mjs
 // with GRASPSIM_BINARY (the graspsim program); GRASPSIM_SCENE picks the scene (default the
 // cylinder), GRASPSIM_POINT the part-frame point to click (m, "x,y,z"), GRASPSIM_SCREENSHOTS
-// where the screenshots go (default a temporary folder, printed).
+// where the screenshots go (default a temporary folder, printed). A second session plans pairs
+// on a two-hand scene (GRASPSIM_TWO_HAND_SCENE, default the beam; GRASPSIM_SECOND_POINT the
+// second hand's point; GRASPSIM_PAIR_SAMPLES samples per hand, default 8).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -24,10 +26,13 @@ const grip = process.env.GRASPSIM_GRIP || 'Spherical Grip';
 const budget = process.env.GRASPSIM_TIME_S || '3';
 const shots = process.env.GRASPSIM_SCREENSHOTS || fs.mkdtempSync(path.join(os.tmpdir(), 'graspsim_page_'));
 const out = fs.mkdtempSync(path.join(os.tmpdir(), 'graspsim_page_out_'));
+const twoHandScene = process.env.GRASPSIM_TWO_HAND_SCENE || path.join(root, 'scenes/beam_two_hands.yaml');
+const secondPoint = (process.env.GRASPSIM_SECOND_POINT || '-0.25,0.005,0.02').split(',').map(Number);
+const pairSamples = process.env.GRASPSIM_PAIR_SAMPLES || '8';
 
 // starts `graspsim serve` on a free port; resolves with the process and the page's address
-function startServer() {
-  const child = spawn(binary, ['serve', scene, '--port', '0', '--threads', '2', '-o', out],
+function startServer(sceneFile = scene, outDir = out) {
+  const child = spawn(binary, ['serve', sceneFile, '--port', '0', '--threads', '2', '-o', outDir],
                       { stdio: ['ignore', 'pipe', 'pipe'] });
   let log = '';
   return new Promise((resolve, reject) => {
@@ -54,16 +59,29 @@ async function shot(page, name) {
 
 const stateOf = (page) => page.evaluate(() => JSON.parse(JSON.stringify(window.graspsim.state)));
 
+const launch = () => chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync',
+         '--no-first-run', '--disable-quic'],
+});
+
+// clicks a part-frame point of the part as drawn (checking the pixel shows that point)
+async function clickPoint(page, p) {
+  const at = await page.evaluate((q) => window.graspsim.project(q), p);
+  const seen = await page.evaluate(({ x, y }) => window.graspsim.hitsPart(x, y), at);
+  assert.ok(seen, 'the point is not on the part as drawn');
+  assert.ok(Math.hypot(...seen.map((v, i) => v - p[i])) < 0.003, `the pixel shows ${seen}, not ${p}`);
+  await page.mouse.click(at.x, at.y);
+}
+
+const near = (a, b, tol) => Math.hypot(...a.map((v, i) => v - b[i])) < tol;
+
 test('a whole session in the browser: colour, click, grip, plan, open the best grasp, shake, save',
      { timeout: 300000 }, async (t) => {
   const server = await startServer();
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-           '--disable-background-networking', '--disable-component-update', '--disable-sync',
-           '--no-first-run', '--disable-quic'],
-  });
+  const browser = await launch();
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
@@ -88,11 +106,7 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
     });
 
     await t.test('a click on a known surface point sets the approach there', async () => {
-      const at = await page.evaluate((p) => window.graspsim.project(p), point);
-      const seen = await page.evaluate(({ x, y }) => window.graspsim.hitsPart(x, y), at);
-      assert.ok(seen, 'the point is not on the part as drawn');
-      assert.ok(Math.hypot(...seen.map((v, i) => v - point[i])) < 0.003, `the pixel shows ${seen}, not ${point}`);
-      await page.mouse.click(at.x, at.y);
+      await clickPoint(page, point);
       await page.waitForFunction(() => window.graspsim.state.approach && window.graspsim.state.approach.tilt_deg, null);
       await page.waitForFunction((p) => {
         const a = window.graspsim.state.approach;
@@ -101,6 +115,53 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       const s = await stateOf(page);
       assert.ok(s.approach.arrow.every(Number.isFinite));
       await shot(page, 'clicked');
+    });
+
+    await t.test("the page's tilt inverts the planner's: solveTilt then tiltDirection gives the direction back", async () => {
+      const worst = await page.evaluate(() => {
+        const { solveTilt, tiltDirection } = window.graspsim;
+        let err = 0, solved = 0, seed = 7;
+        const rand = () => { seed = (seed * 16807) % 2147483647; return seed / 2147483647 * 2 - 1; };
+        for (let k = 0; k < 200; ++k) {
+          const u = [rand(), rand(), rand()];
+          const n = Math.hypot(...u);
+          const unit = u.map((x) => x / n);
+          const tilt = [rand() * 70, rand() * 70];
+          const v = tiltDirection(unit, tilt);
+          const back = solveTilt(unit, v);
+          if (!back) continue;
+          ++solved;
+          err = Math.max(err, Math.hypot(...tiltDirection(unit, back).map((x, i) => x - v[i])));
+        }
+        return { err, solved };
+      });
+      assert.ok(worst.solved >= 190, `only ${worst.solved} of 200 tilts solved`);
+      assert.ok(worst.err < 1e-9, `direction off by ${worst.err}`);
+    });
+
+    await t.test("dragging the arrow's handle tilts the approach; the sliders follow and the session has it", async () => {
+      const before = (await stateOf(page)).approach;
+      const h = await page.evaluate(() => window.graspsim.handle('first'));
+      await page.mouse.move(h.x, h.y);
+      await page.mouse.down();
+      for (let k = 1; k <= 6; ++k) await page.mouse.move(h.x + 7 * k, h.y + 3 * k);
+      await page.mouse.up();
+      await page.waitForFunction(() => {
+        const a = window.graspsim.state.approach;
+        return Math.hypot(...a.tilt_deg) >= 3;
+      }, null, { timeout: 10000 });
+      const a = (await stateOf(page)).approach;
+      assert.ok(near(a.snapped, before.snapped, 1e-9), 'the drag moved the point');
+      assert.equal(Number(await page.locator('#tilt-a').inputValue()), a.tilt_deg[0]);
+      assert.equal(Number(await page.locator('#tilt-b').inputValue()), a.tilt_deg[1]);
+      // the server's arrow is the page's tilt of the inward normal
+      const expected = await page.evaluate((q) => window.graspsim.tiltDirection(q.normal.map((x) => -x), q.tilt_deg), a);
+      assert.ok(near(a.arrow, expected, 1e-9), `arrow ${a.arrow}, expected ${expected}`);
+      // the session plans with it
+      const scene = await page.evaluate(() => fetch('/api/scene').then((r) => r.json()));
+      assert.deepEqual(scene.approach.tilt_deg, a.tilt_deg);
+      console.log(`dragged: tilt ${a.tilt_deg} deg`);
+      await shot(page, 'tilted');
     });
 
     await t.test('a grip is picked from the thumbnails', async () => {
@@ -140,6 +201,17 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       await shot(page, 'best_grasp');
     });
 
+    await t.test("the skin toggle draws the hand's skin", async () => {
+      const links = (await stateOf(page)).handTriangles;
+      const started = Date.now();
+      await page.locator('#skin').check();
+      await page.waitForFunction(() => window.graspsim.state.look === 'skin', null, { timeout: 60000 });
+      const s = await stateOf(page);
+      assert.ok(s.handTriangles > links, `skin ${s.handTriangles} triangles, links ${links}`);
+      console.log(`skin: ${s.handTriangles} triangles (links ${links}), shown after ${Date.now() - started} ms`);
+      await shot(page, 'best_grasp_skin');
+    });
+
     await t.test('the shake runs and its motion replays', async () => {
       await page.locator('#shake').click();
       await page.waitForFunction(() => window.graspsim.state.shake, null, { timeout: 120000 });
@@ -175,4 +247,74 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
   assert.match(server.log(), /graspsim serve: stopped/);
   assert.deepEqual(fs.readFileSync(path.join(out, 'grasps.json')), before);
   fs.rmSync(out, { recursive: true, force: true });
+});
+
+test("a two-hand session: the second hand's point and tilt, pairs planned, both hands shown",
+     { timeout: 300000 }, async (t) => {
+  const twoOut = fs.mkdtempSync(path.join(os.tmpdir(), 'graspsim_page_pair_'));
+  const server = await startServer(twoHandScene, twoOut);
+  const browser = await launch();
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  try {
+    await t.test('the page shows both hands\' arrows and asks for a sample count', async () => {
+      await page.goto(server.url);
+      await page.waitForFunction(() => window.graspsim && window.graspsim.state.ready, null, { timeout: 60000 });
+      const s = await stateOf(page);
+      assert.ok(s.second && s.second.approach, 'no second hand');
+      assert.equal(await page.locator('#pick-hand-row').isVisible(), true);
+      assert.equal(await page.locator('#samples').isVisible(), true);
+      assert.equal(await page.locator('#time-budget').isVisible(), false);
+    });
+
+    await t.test("a click sets the second hand's point and the sliders its tilt, the first hand's stay", async () => {
+      const first = (await stateOf(page)).approach;
+      await page.locator('input[name=pick-hand][value=second]').check();
+      await clickPoint(page, secondPoint);
+      await page.waitForFunction((p) => {
+        const a = window.graspsim.state.second.approach;
+        return Math.hypot(...a.snapped.map((v, i) => v - p[i])) < 0.003;
+      }, secondPoint, { timeout: 10000 });
+      await page.locator('#tilt-b').fill('10');
+      await page.waitForFunction(() => window.graspsim.state.second.approach.tilt_deg[1] === 10, null, { timeout: 10000 });
+      const s = await stateOf(page);
+      assert.deepEqual(s.approach, first, 'the first hand\'s approach changed');
+      const scene = await page.evaluate(() => fetch('/api/scene').then((r) => r.json()));
+      assert.deepEqual(scene.second_hand.approach.tilt_deg, [0, 10]);
+      assert.ok(near(scene.second_hand.approach.snapped, s.second.approach.snapped, 1e-12));
+      await shot(page, 'pair_points');
+    });
+
+    await t.test('pairs plan with a small sample count and the best pair shows both hands', async () => {
+      await page.locator('#samples').fill(pairSamples);
+      await page.locator('#plan').click();
+      await page.waitForFunction(() => window.graspsim.state.plan.state !== 'running' &&
+                                       window.graspsim.state.grasps.length > 0, null, { timeout: 150000 });
+      const s = await stateOf(page);
+      assert.equal(s.plan.state, 'done', s.plan.error);
+      assert.equal(s.plan.grasps, Number(pairSamples));
+      console.log(`pairs: ${s.plan.summary.samples} pairs, ${s.plan.usable} usable, best epsilon ${s.plan.best_epsilon}`);
+      await page.locator('#grasps tbody tr').first().click();
+      await page.waitForFunction(() => window.graspsim.state.selected && window.graspsim.state.selected.pair, null, { timeout: 30000 });
+      const g = (await stateOf(page)).selected;
+      assert.equal(g.id, s.grasps[0].id);
+      assert.equal((await stateOf(page)).hands, 2);
+      assert.ok(g.pair.second.palm_pose.position[0] < 0 && g.pair.first.palm_pose.position[0] > 0);
+      assert.match(await page.locator('#grasp-detail').textContent(), /pair of first-hand sample \d+ and second-hand sample \d+/);
+      assert.equal(await page.locator('#shake').isDisabled(), true);
+      await shot(page, 'pair');
+      const started = Date.now();
+      await page.locator('#skin').check();
+      await page.waitForFunction(() => window.graspsim.state.look === 'skin', null, { timeout: 60000 });
+      console.log(`pair skin: ${(await stateOf(page)).handTriangles} triangles, shown after ${Date.now() - started} ms`);
+      await shot(page, 'pair_skin');
+    });
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+    server.child.removeAllListeners('exit');
+    server.child.kill('SIGINT');
+    fs.rmSync(twoOut, { recursive: true, force: true });
+  }
 });

@@ -70,7 +70,8 @@ const arrowColours = { first: 0xd42020, second: 0x1d5fd0 };
 const suggestionGroup = new THREE.Group();
 const handGroup = new THREE.Group();
 partGroup.add(approachGroup, secondApproachGroup, suggestionGroup, handGroup);
-let scale = 0.1;  // m: the part's size, for glyphs
+let scale = 0.1;  // m: the part's size
+let glyph = 0.1;  // m: the size of arrows, cones and balls: the part's, at most a hand's scale
 
 function resize() {
   const w = view.clientWidth, h = view.clientHeight;
@@ -108,6 +109,19 @@ function arrow(tip, dir, length, colour) {
   const d = new THREE.Vector3(...dir).normalize();
   const tail = new THREE.Vector3(...tip).addScaledVector(d, -length);
   return new THREE.ArrowHelper(d, tail, length, colour, 0.25 * length, 0.12 * length);
+}
+
+// turns the camera's target to the centre of a world box and moves it along its current line
+// of sight until the box fills about the view's height
+function frameOn(box) {
+  if (box.isEmpty()) return;
+  const centre = box.getCenter(new THREE.Vector3());
+  const size = box.getSize(new THREE.Vector3()).length();
+  const distance = 0.75 * size / Math.tan(camera.fov * Math.PI / 360);
+  const dir = camera.position.clone().sub(controls.target).normalize();
+  controls.target.copy(centre);
+  camera.position.copy(centre).addScaledVector(dir, distance);
+  redraw();
 }
 
 function render() {
@@ -151,6 +165,7 @@ async function loadScene() {
   // frame the part
   const lo = new THREE.Vector3(...info.part.bounds_min), hi = new THREE.Vector3(...info.part.bounds_max);
   scale = lo.distanceTo(hi);
+  glyph = Math.min(scale, 0.3);
   const centre = partGroup.localToWorld(lo.clone().add(hi).multiplyScalar(0.5));
   controls.target.copy(centre);
   camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.9));
@@ -253,7 +268,7 @@ async function chooseColour(method) {
   $('legend-hi').textContent = `${Math.round(c.blue_m * 1000)} mm`;
   $('legend-title').textContent = method === 'psd' ? 'shortest distance to obstacles' : 'clearance along the normal';
   c.suggestions.forEach((s, i) => {
-    const ball = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.02, 16, 12),
+    const ball = new THREE.Mesh(new THREE.SphereGeometry(glyph * 0.02, 16, 12),
                                 new THREE.MeshStandardMaterial({ color: 0x16a34a }));
     ball.position.set(...s.point);
     suggestionGroup.add(ball);
@@ -268,7 +283,7 @@ async function chooseColour(method) {
 // ---- approach ------------------------------------------------------------------------------------
 
 const approachOf = (which) => (which === 'second' ? state.second.approach : state.approach);
-const arrowLength = () => scale * 0.6;
+const arrowLength = () => glyph * 0.6;
 
 // the arrow of one hand: into the part at `tip`, along `dir`; a ball at its tail is the handle
 // that tilts it (dragged over the sphere of the arrow's length about the tip)
@@ -281,11 +296,11 @@ function drawArrow(which, tip, dir) {
   const colour = arrowColours[which];
   const a = arrow(tip, dir, arrowLength(), colour);
   a.name = 'arrow';
-  const dot = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.015, 16, 12),
+  const dot = new THREE.Mesh(new THREE.SphereGeometry(glyph * 0.015, 16, 12),
                              new THREE.MeshStandardMaterial({ color: colour }));
   dot.position.set(...tip);
   dot.name = 'point';
-  const handle = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.035, 20, 14),
+  const handle = new THREE.Mesh(new THREE.SphereGeometry(glyph * 0.035, 20, 14),
                                 new THREE.MeshStandardMaterial({ color: colour, emissive: 0x331111 }));
   handle.position.set(...tip).addScaledVector(new THREE.Vector3(...dir).normalize(), -arrowLength());
   handle.name = 'handle';
@@ -522,6 +537,7 @@ async function showGrasp(id) {
   state.selected = g;
   state.look = h.look;
   state.shake = null;
+  state.hands = h.second_hand ? 2 : 1;
   state.handTriangles = h.hand.triangles.length / 3 + (h.second_hand ? h.second_hand.triangles.length / 3 : 0);
   for (const group of Object.values(approachGroups)) {
     const ghost = group.getObjectByName('start-hand');
@@ -532,12 +548,12 @@ async function showGrasp(id) {
   if (h.second_hand) handGroup.add(new THREE.Mesh(geometry(h.second_hand), skinMaterial));
   const cone = Math.atan(g.mu);
   for (const c of g.contact_points) {
-    const ball = new THREE.Mesh(new THREE.SphereGeometry(scale * 0.012, 12, 10),
+    const ball = new THREE.Mesh(new THREE.SphereGeometry(glyph * 0.012, 12, 10),
                                 new THREE.MeshStandardMaterial({ color: 0x0f8a2e }));
     ball.position.set(...c.point);
     handGroup.add(ball);
     // friction cone: apex at the contact, opening out of the part (along -normal)
-    const height = scale * 0.12;
+    const height = glyph * 0.12;
     const geom = new THREE.ConeGeometry(height * Math.tan(cone), height, 24, 1, true);
     geom.translate(0, -height / 2, 0);  // apex at the origin, opening along -y
     const m = new THREE.Mesh(geom, new THREE.MeshStandardMaterial({ color: 0xf2c01a, transparent: true,
@@ -547,6 +563,7 @@ async function showGrasp(id) {
     handGroup.add(m);
   }
   for (const tr of $('grasps').tBodies[0].rows) tr.classList.toggle('selected', Number(tr.dataset.id) === id);
+  frameOn(new THREE.Box3().setFromObject(handGroup));
   $('grasp-detail').textContent = `grasp ${g.id} (${g.grip}, roll ${g.roll_deg.toFixed(0)} deg): epsilon ${g.epsilon.toFixed(4)}, ` +
     `${g.contact_points.length} contacts, mu ${g.mu} (cones ${g.cone_half_angle_deg.toFixed(1)} deg), ` +
     `palm gap ${g.palm_gap_mm.toFixed(1)} mm` +
