@@ -736,7 +736,9 @@ struct Session::Impl {
     if (s.second_hand) hand_choices(app::SecondHandScene(s), choices.second_hand.emplace());
     choices.seed = s.planner.seed;
     if (plan) {
-      choices.grasps = plan->result.summary.samples;  // the samples done: plan reproduces them
+      // the samples done: plan reproduces them (a two-hand plan: its samples per hand; its
+      // summary counts pairs)
+      choices.grasps = plan->second ? plan->scene.planner.grasps : plan->result.summary.samples;
     } else {
       choices.grasps = s.planner.grasps;
       choices.time_s = s.planner.time_s;

@@ -185,7 +185,8 @@ namespace {
 // pairs through the API: the second hand's point and tilt as the page sets them, a sample count,
 // both hands of a pair, their skins; the same pairs as app::PlanScene on the scene so changed
 TEST(ServedSession, PlansPairsWithTheSecondHandsPointAndTilt) {
-  Served served(testing::kScenes + "beam_two_hands.yaml");
+  sim::testing::TempDir out;
+  Served served(testing::kScenes + "beam_two_hands.yaml", out.path());
   httplib::Client c = served.Client();
   const httplib::Result set = c.Post(
       "/api/approach", R"({"point": [-0.22, 0.0, 0.02], "tilt_deg": [0, 10], "hand": "second"})",
@@ -249,6 +250,22 @@ TEST(ServedSession, PlansPairsWithTheSecondHandsPointAndTilt) {
                                        "application/json");
   ASSERT_TRUE(shake);
   EXPECT_EQ(shake->status, 422) << shake->body;
+
+  // saved: the scene has the second hand's point and tilt and the samples per hand, so `graspsim
+  // plan` on it plans the scene `direct` planned
+  const json saved = JsonOf(c.Post("/api/save", "{\"grasp\": " + std::to_string(best.id) + "}",
+                                   "application/json"));
+  ASSERT_TRUE(saved.contains("files")) << saved.dump();
+  const planner::SceneSpec again = planner::LoadScene(out.File("scene.yaml"));
+  ASSERT_TRUE(again.second_hand);
+  EXPECT_TRUE(again.second_hand->approach.p_PA.isApprox(scene.second_hand->approach.p_PA, 1e-9));
+  EXPECT_NEAR(again.second_hand->approach.tilt.y(), 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(again.second_hand->hand.choice.side, hand::Side::kLeft);
+  EXPECT_EQ(again.second_hand->grip, scene.second_hand->grip);
+  ASSERT_TRUE(again.planner.grasps);
+  EXPECT_EQ(*again.planner.grasps, 24);
+  EXPECT_EQ(again.planner.seed, 5u);
+  EXPECT_EQ(app::ReadPlanFile(out.File("grasps.json")).grasps.front().id, best.id);
 }
 
 }  // namespace
