@@ -152,8 +152,11 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       }, null, { timeout: 10000 });
       const a = (await stateOf(page)).approach;
       assert.ok(near(a.snapped, before.snapped, 1e-9), 'the drag moved the point');
-      assert.equal(Number(await page.locator('#tilt-a').inputValue()), a.tilt_deg[0]);
-      assert.equal(Number(await page.locator('#tilt-b').inputValue()), a.tilt_deg[1]);
+      // (the sliders step by whole degrees; the server's degrees come back through radians)
+      assert.equal(Number(await page.locator('#tilt-a').inputValue()), Math.round(a.tilt_deg[0]));
+      assert.equal(Number(await page.locator('#tilt-b').inputValue()), Math.round(a.tilt_deg[1]));
+      assert.ok(Math.abs(a.tilt_deg[0] - Math.round(a.tilt_deg[0])) < 1e-9 &&
+                Math.abs(a.tilt_deg[1] - Math.round(a.tilt_deg[1])) < 1e-9, `tilt ${a.tilt_deg}`);
       // the server's arrow is the page's tilt of the inward normal
       const expected = await page.evaluate((q) => window.graspsim.tiltDirection(q.normal.map((x) => -x), q.tilt_deg), a);
       assert.ok(near(a.arrow, expected, 1e-9), `arrow ${a.arrow}, expected ${expected}`);
@@ -277,11 +280,11 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
         return Math.hypot(...a.snapped.map((v, i) => v - p[i])) < 0.003;
       }, secondPoint, { timeout: 10000 });
       await page.locator('#tilt-b').fill('10');
-      await page.waitForFunction(() => window.graspsim.state.second.approach.tilt_deg[1] === 10, null, { timeout: 10000 });
+      await page.waitForFunction(() => Math.abs(window.graspsim.state.second.approach.tilt_deg[1] - 10) < 1e-9, null, { timeout: 10000 });
       const s = await stateOf(page);
       assert.deepEqual(s.approach, first, 'the first hand\'s approach changed');
       const scene = await page.evaluate(() => fetch('/api/scene').then((r) => r.json()));
-      assert.deepEqual(scene.second_hand.approach.tilt_deg, [0, 10]);
+      assert.ok(near(scene.second_hand.approach.tilt_deg, [0, 10], 1e-9), `${scene.second_hand.approach.tilt_deg}`);
       assert.ok(near(scene.second_hand.approach.snapped, s.second.approach.snapped, 1e-12));
       await shot(page, 'pair_points');
     });
