@@ -76,19 +76,26 @@ async function clickPoint(page, p) {
   await page.mouse.click(at.x, at.y);
 }
 
+// a page of the browser at the server's address, once it has loaded the scene; page errors are
+// collected in `errors`
+async function openPage(browser, url) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.graspsim && window.graspsim.state.ready, null, { timeout: 60000 });
+  return { page, errors };
+}
+
 const near = (a, b, tol) => Math.hypot(...a.map((v, i) => v - b[i])) < tol;
 
 test('a whole session in the browser: colour, click, grip, plan, open the best grasp, shake, save',
      { timeout: 300000 }, async (t) => {
   const server = await startServer();
   const browser = await launch();
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
+  const { page, errors } = await openPage(browser, server.url).catch(async (e) => { await browser.close(); throw e; });
   try {
     await t.test('the page opens on the scene', async () => {
-      await page.goto(server.url);
-      await page.waitForFunction(() => window.graspsim && window.graspsim.state.ready, null, { timeout: 60000 });
       assert.equal(await page.locator('.grip').count(), 9);
       await page.waitForFunction(() => [...document.querySelectorAll('.grip img')].every((i) => i.complete && i.naturalWidth > 0),
                                  null, { timeout: 60000 });
@@ -257,13 +264,9 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
   const twoOut = fs.mkdtempSync(path.join(os.tmpdir(), 'graspsim_page_pair_'));
   const server = await startServer(twoHandScene, twoOut);
   const browser = await launch();
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
+  const { page, errors } = await openPage(browser, server.url).catch(async (e) => { await browser.close(); throw e; });
   try {
     await t.test('the page shows both hands\' arrows and asks for a sample count', async () => {
-      await page.goto(server.url);
-      await page.waitForFunction(() => window.graspsim && window.graspsim.state.ready, null, { timeout: 60000 });
       const s = await stateOf(page);
       assert.ok(s.second && s.second.approach, 'no second hand');
       assert.equal(await page.locator('#pick-hand-row').isVisible(), true);
@@ -286,6 +289,8 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
       const scene = await page.evaluate(() => fetch('/api/scene').then((r) => r.json()));
       assert.ok(near(scene.second_hand.approach.tilt_deg, [0, 10], 1e-9), `${scene.second_hand.approach.tilt_deg}`);
       assert.ok(near(scene.second_hand.approach.snapped, s.second.approach.snapped, 1e-12));
+      // both open hands where their approaches start
+      await page.waitForFunction(() => window.graspsim.state.startHands === 2, null, { timeout: 30000 });
       await shot(page, 'pair_points');
     });
 
