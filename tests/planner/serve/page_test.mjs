@@ -77,12 +77,26 @@ async function clickPoint(page, p) {
 }
 
 // a page of the browser at the server's address, once it has loaded the scene; page errors are
-// collected in `errors`
-async function openPage(browser, url) {
+// collected in `errors`. When it fails, the browser and the server are stopped (the server would
+// keep node running).
+async function openPage(browser, server) {
+  try {
+    return await loadPage(browser, server.url);
+  } catch (e) {
+    await browser.close();
+    server.child.removeAllListeners('exit');
+    server.child.kill('SIGKILL');
+    throw e;
+  }
+}
+
+async function loadPage(browser, url) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(url);
+  // (not waiting for "load": that waits for the grip thumbnails, which the server renders on
+  // demand; the first subtest waits for them)
+  await page.goto(url, { waitUntil: 'domcontentloaded', timeout: 60000 });
   await page.waitForFunction(() => window.graspsim && window.graspsim.state.ready, null, { timeout: 60000 });
   return { page, errors };
 }
@@ -93,7 +107,7 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
      { timeout: 300000 }, async (t) => {
   const server = await startServer();
   const browser = await launch();
-  const { page, errors } = await openPage(browser, server.url).catch(async (e) => { await browser.close(); throw e; });
+  const { page, errors } = await openPage(browser, server);
   try {
     await t.test('the page opens on the scene', async () => {
       assert.equal(await page.locator('.grip').count(), 9);
@@ -226,12 +240,15 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
       await page.locator('#shake').click();
       await page.waitForFunction(() => window.graspsim.state.shake, null, { timeout: 120000 });
       const s = await stateOf(page);
-      assert.ok(s.shake.frames.length > 30);
+      // (a grasp that loses the part at once has a short replay: the tilted approach of the drag
+      // above may give one)
+      assert.ok(s.shake.frames.length >= 2, `${s.shake.frames.length} frames`);
       assert.equal(s.shake.outcome.verdict, (await page.locator('#shake-status span').textContent()));
-      await page.waitForFunction(() => window.graspsim.state.replayFrame > 10, null, { timeout: 30000 });
+      await page.waitForFunction((n) => window.graspsim.state.replayFrame >= Math.min(10, n - 1),
+                                 s.shake.frames.length, { timeout: 30000 });
       await page.locator('#shake-status').scrollIntoViewIfNeeded();
       await shot(page, 'shake_replay');
-      console.log(`shake: ${s.shake.outcome.verdict}`);
+      console.log(`shake: ${s.shake.outcome.verdict}, ${s.shake.frames.length} frames`);
     });
 
     await t.test('save writes the scene, grasps.json and a PNG', async () => {
@@ -264,7 +281,7 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
   const twoOut = fs.mkdtempSync(path.join(os.tmpdir(), 'graspsim_page_pair_'));
   const server = await startServer(twoHandScene, twoOut);
   const browser = await launch();
-  const { page, errors } = await openPage(browser, server.url).catch(async (e) => { await browser.close(); throw e; });
+  const { page, errors } = await openPage(browser, server);
   try {
     await t.test('the page shows both hands\' arrows and asks for a sample count', async () => {
       const s = await stateOf(page);
