@@ -163,6 +163,9 @@ test('a whole session in the browser: colour, click, grip, plan, open the best g
     await t.test("dragging the arrow's handle tilts the approach; the sliders follow and the session has it", async () => {
       const before = (await stateOf(page)).approach;
       const h = await page.evaluate(() => window.graspsim.handle('first'));
+      const view = await page.locator('#view canvas').boundingBox();
+      assert.ok(h.x > view.x + 50 && h.x < view.x + view.width - 50 && h.y > view.y + 10 &&
+                h.y < view.y + view.height - 30, `the handle at ${h.x}, ${h.y} is out of view`);
       await page.mouse.move(h.x, h.y);
       await page.mouse.down();
       for (let k = 1; k <= 6; ++k) await page.mouse.move(h.x + 7 * k, h.y + 3 * k);

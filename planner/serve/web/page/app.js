@@ -168,7 +168,7 @@ async function loadScene() {
   glyph = Math.min(scale, 0.3);
   const centre = partGroup.localToWorld(lo.clone().add(hi).multiplyScalar(0.5));
   controls.target.copy(centre);
-  camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.4));
+  camera.position.copy(centre).add(new THREE.Vector3(1.2, -1.6, 1.1).multiplyScalar(scale * 1.9));
   camera.near = scale / 100;
   camera.far = scale * 100;
   camera.updateProjectionMatrix();
