@@ -332,6 +332,9 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
       assert.match(await page.locator('#grasp-detail').textContent(), /pair of first-hand sample \d+ and second-hand sample \d+/);
       assert.equal(await page.locator('#shake').isDisabled(), true);
       await shot(page, 'pair');
+      // the pair's two skins (82k triangles, 8-15 s in software WebGL) only when the screenshots
+      // are kept (the README's): the one-hand skin step above and serve_tests_slow cover them
+      if (!process.env.GRASPSIM_SCREENSHOTS) return;
       const started = Date.now();
       await page.locator('#skin').check();
       await page.waitForFunction(() => window.graspsim.state.look === 'skin', null, { timeout: 60000 });
