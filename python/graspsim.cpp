@@ -447,6 +447,8 @@ py::list Grips(const std::string& name) {
   return out;
 }
 
+std::string SideName(hand::Side side) { return side == hand::Side::kLeft ? "left" : "right"; }
+
 std::string GraspRepr(const planner::GraspResult& g) {
   return "<graspsim.Grasp id=" + std::to_string(g.id) + " epsilon=" + py::repr(py::float_(g.epsilon)).cast<std::string>() +
          (g.usable() ? "" : " rejected: " + g.rejection) + ">";
@@ -501,6 +503,26 @@ void Bind(py::module_& m) {
       .def_readonly("slip_angle_rad", &planner::ShakeOutcome::slip_angle_rad, "largest rotation of the part relative to the palm")
       .def_readonly("time_to_fall_s", &planner::ShakeOutcome::time_to_fall_s, "when it fell; None = held throughout");
 
+  py::class_<planner::HandGrasp>(m, "HandGrasp",
+                                 "One hand of a two-hand grasp: its own sample, final pose, joints and contacts.")
+      .def_readonly("id", &planner::HandGrasp::id, "this hand's sample index")
+      .def_readonly("sample_seed", &planner::HandGrasp::sample_seed)
+      .def_readonly("grip", &planner::HandGrasp::grip)
+      .def_readonly("roll", &planner::HandGrasp::roll, "rotation about this hand's approach direction (rad)")
+      .def_property_readonly("position", [](const planner::HandGrasp& h) { return h.p_WH; }, "palm position (m, world)")
+      .def_property_readonly("quaternion", [](const planner::HandGrasp& h) {
+            return Eigen::Vector4d(h.q_WH.w(), h.q_WH.x(), h.q_WH.y(), h.q_WH.z()); }, "palm orientation (w, x, y, z)")
+      .def_property_readonly("matrix", [](const planner::HandGrasp& h) { return Matrix(h.X_WH()); }, "palm pose X_WH as a 4 x 4 matrix")
+      .def_readonly("joints", &planner::HandGrasp::joints, "joint angles (rad), this hand's model order")
+      .def_readonly("contacts", &planner::HandGrasp::contacts, "this hand's contacts")
+      .def_readonly("epsilon_alone", &planner::HandGrasp::epsilon, "epsilon of this hand's contacts alone")
+      .def_readonly("approach_distance", &planner::HandGrasp::approach_distance)
+      .def_readonly("palm_gap", &planner::HandGrasp::palm_gap)
+      .def("__repr__", [](const planner::HandGrasp& h) {
+        return "<graspsim.HandGrasp id=" + std::to_string(h.id) + " " + h.grip + ", " +
+               std::to_string(h.contacts.size()) + " contacts>";
+      });
+
   py::class_<planner::GraspResult>(m, "Grasp", "One sample of the planner: final hand pose, joints, contacts and scores.")
       .def_readonly("id", &planner::GraspResult::id, "sample index")
       .def_readonly("sample_seed", &planner::GraspResult::sample_seed)
@@ -513,7 +535,17 @@ void Bind(py::module_& m) {
       .def_property_readonly("pose", &PoseRow, "palm pose (x, y, z, qw, qx, qy, qz), as a row of PlanResult.poses")
       .def_property_readonly("matrix", [](const planner::GraspResult& g) { return Matrix(g.X_WH()); }, "palm pose X_WH as a 4 x 4 matrix")
       .def_readonly("joints", &planner::GraspResult::joints, "joint angles (rad), hand model order (PlanResult.dof_names)")
-      .def_readonly("contacts", &planner::GraspResult::contacts)
+      .def_readonly("contacts", &planner::GraspResult::contacts, "for a two-hand grasp the union, the first hand's first")
+      .def_property_readonly("hands", [](const planner::GraspResult& g) {
+            return g.pair ? std::vector<planner::HandGrasp>{g.pair->first, g.pair->second}
+                          : std::vector<planner::HandGrasp>{}; },
+          "two-hand grasp: [first hand, second hand]; [] for a one-hand grasp")
+      .def_property_readonly("second_hand", [](const planner::GraspResult& g) -> py::object {
+            return g.pair ? py::cast(g.pair->second) : py::object(py::none()); },
+          "two-hand grasp: the second hand's HandGrasp; None for a one-hand grasp")
+      .def_property_readonly("hand_gap", [](const planner::GraspResult& g) -> py::object {
+            return g.pair ? py::object(py::float_(g.pair->hand_gap)) : py::object(py::none()); },
+          "two-hand grasp: smallest distance between the hands (m); None for one hand")
       .def_readonly("epsilon", &planner::GraspResult::epsilon, "epsilon quality (> 0 iff force closure)")
       .def_property_readonly("volume", [](const planner::GraspResult& g) {
             return g.volume_computed ? py::object(py::float_(g.volume)) : py::object(py::none()); },
@@ -569,6 +601,14 @@ void Bind(py::module_& m) {
         for (const hand::Dof& d : r.plan->hand.dofs()) v.push_back(d.name);
         return v;
       })
+      .def_property_readonly("side", [](const PlanOutcome& r) { return SideName(r.plan->hand.side()); },
+                             "'left' or 'right': the (first) hand's side")
+      .def_property_readonly("second_hand", [](const PlanOutcome& r) -> py::object {
+        if (!r.plan->second) return py::none();
+        const app::SecondHandPlan& s = r.plan->second.value();
+        return py::dict(py::arg("hand") = s.hand.name(), py::arg("side") = SideName(s.hand.side()),
+                        py::arg("grip") = s.request.grip, py::arg("dof_names") = s.info.second_dof_names);
+      }, "two-hand plan: the second hand's name, side, grip and DOF names; None for one hand")
       .def_property_readonly("seed", [](const PlanOutcome& r) { return r.plan->request.settings.seed; })
       .def_property_readonly("threads", [](const PlanOutcome& r) { return r.plan->request.settings.threads; })
       .def_property_readonly("part_pose", [](const PlanOutcome& r) { return Matrix(r.plan->request.X_WP); },
@@ -638,7 +678,7 @@ void Bind(py::module_& m) {
       .def_property_readonly("hand", [](const Scene& s) {
         const hand::HandChoice& h = s.spec().hand.choice;
         return py::dict(py::arg("name") = h.name, py::arg("file") = h.file,
-                        py::arg("side") = h.side == hand::Side::kLeft ? "left" : "right",
+                        py::arg("side") = SideName(h.side),
                         py::arg("length_m") = h.length_m, py::arg("breadth_m") = h.breadth_m);
       })
       .def_property("grip", [](const Scene& s) { return s.spec().grip; },

@@ -32,6 +32,33 @@ class ShakeOutcome:
     @property
     def time_to_fall_s(self) -> Optional[float]: ...
 
+class HandGrasp:
+    """One hand of a two-hand grasp: its own sample, final pose, joints and contacts."""
+    @property
+    def id(self) -> int: ...
+    @property
+    def sample_seed(self) -> int: ...
+    @property
+    def grip(self) -> str: ...
+    @property
+    def roll(self) -> float: ...
+    @property
+    def position(self) -> FloatArray: ...  # (3,)
+    @property
+    def quaternion(self) -> FloatArray: ...  # (4,) w, x, y, z
+    @property
+    def matrix(self) -> FloatArray: ...  # (4, 4) X_WH
+    @property
+    def joints(self) -> FloatArray: ...  # (dof,) this hand's model order
+    @property
+    def contacts(self) -> list[Contact]: ...
+    @property
+    def epsilon_alone(self) -> float: ...
+    @property
+    def approach_distance(self) -> float: ...
+    @property
+    def palm_gap(self) -> float: ...
+
 class Grasp:
     """One sample of the planner: final hand pose, joints, contacts and scores."""
     @property
@@ -53,7 +80,13 @@ class Grasp:
     @property
     def joints(self) -> FloatArray: ...  # (dof,)
     @property
-    def contacts(self) -> list[Contact]: ...
+    def contacts(self) -> list[Contact]: ...  # two hands: the union, the first hand's first
+    @property
+    def hands(self) -> list[HandGrasp]: ...  # two hands: [first, second]; one hand: []
+    @property
+    def second_hand(self) -> Optional[HandGrasp]: ...
+    @property
+    def hand_gap(self) -> Optional[float]: ...  # m, two hands only
     @property
     def epsilon(self) -> float: ...
     @property
@@ -117,6 +150,10 @@ class PlanResult:
     def interrupted(self) -> bool: ...
     @property
     def hand(self) -> str: ...
+    @property
+    def side(self) -> str: ...  # 'left' or 'right', the (first) hand's
+    @property
+    def second_hand(self) -> Optional[dict[str, Any]]: ...  # hand, side, grip, dof_names; None: one hand
     @property
     def dof_names(self) -> list[str]: ...
     @property

@@ -240,13 +240,7 @@ std::string PairingText(const planner::TwoHandSettings& p) {
 PlannedScene PlanSceneTwoHands(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                                const planner::PlanProgress& progress,
                                const planner::PlanControl& control) {
-  if (control.resume)
-    throw InputError(scene.file, scene.second_hand->line,
-                     "plan --resume: two-hand plans cannot be resumed yet (plan again)");
-  if (scene.shake.enabled)
-    throw InputError(scene.file, scene.second_hand->line,
-                     "shake.enabled: the shake test holds the part with one hand; two-hand "
-                     "grasps are not shaken yet (set shake.enabled: false)");
+  if (control.resume) RequireResumable(scene);
   if (!scene.planner.grasps)
     throw InputError(scene.file, scene.second_hand->line,
                      "planner.grasps: a two-hand plan needs a number of samples per hand (a "
@@ -269,6 +263,10 @@ PlannedScene PlanSceneTwoHands(const planner::SceneSpec& scene, const SceneMeshe
   second.info.first_candidates = r.first_candidates;
   second.info.second_candidates = r.second_candidates;
   plan.second = std::move(second);
+  if (scene.shake.enabled) {
+    ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, scene.shake.top,
+                scene.planner.threads);
+  }
   return plan;
 }
 

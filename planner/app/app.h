@@ -142,7 +142,7 @@ planner::PlanRequest ScenePlanRequest(const planner::SceneSpec& scene, const Sce
 planner::SceneSpec SecondHandScene(const planner::SceneSpec& scene);
 
 /// Plans the scene (ScenePlanRequest, then planner::Plan; with a second hand
-/// planner::PlanTwoHands, shaking nothing), then shakes the best
+/// planner::PlanTwoHands, the pairs held by both hands), then shakes the best
 /// scene.shake.top usable grasps when scene.shake.enabled (not when interrupted). progress and
 /// control as planner::Plan.
 PlannedScene PlanScene(const planner::SceneSpec& scene, const SceneMeshes& meshes,
@@ -157,8 +157,13 @@ struct PlanToResume {
   planner::PlanResult earlier;
 };
 
+/// Throws InputError "file:line: plan --resume: ..." saying why when the scene's plan cannot be
+/// resumed: a two-hand scene (second_hand), whose pair planner keeps no per-hand samples.
+void RequireResumable(const planner::SceneSpec& scene);
+
 /// Reads dir/grasps.json and its scene (`scene_path` when given, else the one it records) for
-/// `plan --resume`. Throws InputError naming the file when it is missing or malformed.
+/// `plan --resume`. Throws InputError naming the file when it is missing or malformed, or as
+/// RequireResumable.
 PlanToResume ReadPlanToResume(const std::string& dir, const std::string& scene_path = "");
 
 /// Writes grasps.json, grasps.csv (output.csv) and the pictures of the best output.top grasps
@@ -231,7 +236,8 @@ planner::ShakePart SceneShakePart(const planner::SceneSpec& scene, const SceneMe
 
 /// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake, over
 /// `threads` worker threads (0 = all cores; the outcomes do not depend on it, bit for bit).
-/// Returns the indices (into grasps) of the grasps shaken.
+/// A two-hand grasp is held by `hand` and the scene's second_hand (InputError naming the scene
+/// when it has none). Returns the indices (into grasps) of the grasps shaken.
 std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                              const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                              std::vector<planner::GraspResult>& grasps, int top, int threads);

@@ -7,12 +7,22 @@
 
 namespace graspsim::app {
 
+void RequireResumable(const planner::SceneSpec& scene) {
+  if (!scene.second_hand) return;
+  throw InputError(scene.file, scene.second_hand->line,
+                   "plan --resume: a two-hand plan cannot be resumed: its grasps.json keeps only "
+                   "the pairs, not the samples of each hand that the pairing searches, and the "
+                   "pair planner always runs to its end (it never writes an interrupted file); "
+                   "plan the scene again");
+}
+
 PlanToResume ReadPlanToResume(const std::string& dir, const std::string& scene_path) {
   const std::string path = (std::filesystem::path(dir) / "grasps.json").string();
   if (!std::filesystem::exists(path))
     throw InputError(path + ": nothing to resume (no grasps.json in " + dir + ")");
   PlanFile file = ReadPlanFile(path, scene_path);
   const planner::PlanFileInfo info = planner::ParsePlanFileInfo(sim::ReadWholeFile(path), path);
+  RequireResumable(file.scene);
   PlanToResume out;
   out.grasps_path = path;
   out.scene = std::move(file.scene);

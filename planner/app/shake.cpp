@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
+#include <utility>
 
 #include "planner/app/app.h"
 #include "sim/atomic_file.h"
@@ -26,11 +28,13 @@ std::string ResolveScene(const std::string& recorded, const std::string& grasps_
   throw InputError(grasps_path + ": scene '" + recorded + "' not found: give --scene");
 }
 
-// the shake test holds the part with one hand: a two-hand grasp is refused
-void RequireOneHand(const planner::SceneSpec& scene, const planner::GraspResult& g) {
-  if (g.pair)
-    throw InputError(scene.file + ": the shake test holds the part with one hand; two-hand "
-                     "grasps (grasp id " + std::to_string(g.id) + ") are not shaken yet");
+// The hand model of a two-hand grasp's second hand: the scene's second_hand. Throws InputError
+// naming the scene when it has none.
+hand::HandModel SecondSceneHand(const planner::SceneSpec& scene, const planner::GraspResult& g) {
+  if (!scene.second_hand)
+    throw InputError(scene.file + ": grasp " + std::to_string(g.id) + " is a two-hand grasp, "
+                     "but the scene has no second_hand to hold the part with");
+  return SceneHand(SecondHandScene(scene));
 }
 
 // the scene's shake parameters with the grasp's friction
@@ -66,21 +70,23 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
                              std::vector<planner::GraspResult>& grasps, int top, int threads) {
   const planner::ShakePart part = SceneShakePart(scene, meshes, X_WP);
   std::vector<int> shaken;
+  std::optional<hand::HandModel> second;  // two-hand grasps: the scene's second hand
   for (std::size_t i = 0; i < grasps.size() && static_cast<int>(shaken.size()) < top; ++i) {
     const planner::GraspResult& g = grasps[i];
     if (!g.usable()) continue;
-    RequireOneHand(scene, g);
+    if (g.pair && !second) second = SecondSceneHand(scene, g);
     shaken.push_back(static_cast<int>(i));
   }
-  // the test's mu is each grasp's own: one parallel batch per distinct mu
-  std::map<double, std::vector<int>> by_mu;
-  for (int i : shaken) by_mu[grasps[i].quality.mu].push_back(i);
-  for (const auto& [mu, indices] : by_mu) {
+  // the test's mu is each grasp's own: one parallel batch per distinct mu (and hand count)
+  std::map<std::pair<double, bool>, std::vector<int>> batches;
+  for (int i : shaken) batches[{grasps[i].quality.mu, grasps[i].pair.has_value()}].push_back(i);
+  for (const auto& [key, indices] : batches) {
     const planner::ShakeParams params = GraspShakeParams(scene, grasps[indices.front()]);
     std::vector<planner::GraspResult> batch;
     for (int i : indices) batch.push_back(grasps[i]);
+    const planner::ShakeHands hands(hand, key.second ? &*second : nullptr);
     const std::vector<planner::ShakeReport> reports =
-        planner::ShakeGrasps(hand, batch, part, params, ThreadCount(threads));
+        planner::ShakeGrasps(hands, batch, part, params, ThreadCount(threads));
     for (std::size_t k = 0; k < indices.size(); ++k) grasps[indices[k]].shake = reports[k].outcome;
   }
   return shaken;
@@ -89,10 +95,12 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
 planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                                       const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                                       const planner::GraspResult& grasp, double record_period_s) {
-  RequireOneHand(scene, grasp);
   planner::ShakeParams params = GraspShakeParams(scene, grasp);
   params.record_period_s = record_period_s;
-  return planner::ShakeTestReport(hand, grasp, SceneShakePart(scene, meshes, X_WP), params);
+  std::optional<hand::HandModel> second;
+  if (grasp.pair) second = SecondSceneHand(scene, grasp);
+  return planner::ShakeTestReport({hand, second ? &*second : nullptr}, grasp,
+                                  SceneShakePart(scene, meshes, X_WP), params);
 }
 
 void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {

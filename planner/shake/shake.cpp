@@ -26,6 +26,7 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using shake_internal::ContactLink;
 using shake_internal::PreparedGrasp;
+using shake_internal::PreparedHand;
 using shake_internal::PreparedPart;
 using shake_internal::Rig;
 
@@ -192,45 +193,60 @@ std::vector<Vector3d> BalancedSqueeze(const std::vector<Vector3d>& u, const std:
   return out;
 }
 
-PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp,
-                           const Vector3d& p_WCm, double mu) {
-  if (grasp.joints.size() != hand.num_dofs()) {
+// One hand's grasp as the shake reads it: its model, pose, joints and contacts, and how errors
+// name it ("grasp 3", "grasp 3 second hand").
+struct HandInput {
+  const hand::HandModel* model;
+  const Eigen::VectorXd& joints;
+  const Vector3d& p_WH;
+  const Eigen::Quaterniond& q_WH;
+  Isometry3d X_WH;  // from p_WH and q_WH (the result's X_WH())
+  const std::vector<Contact>& contacts;
+  std::string name;
+  std::string contacts_key;  // "contacts" or "pair.second.contacts"
+};
+
+// Checks one hand's grasp; its contact links with their push direction (the mean inward normal
+// of their contacts) and mean point, forces not yet set. Appends the contact points.
+PreparedHand PrepareHand(const HandInput& in, std::vector<Vector3d>& points_W, int& link_count) {
+  const hand::HandModel& hand = *in.model;
+  if (in.joints.size() != hand.num_dofs()) {
     std::ostringstream s;
-    s << "shake: grasp " << grasp.id << " has " << grasp.joints.size() << " joint values, but hand '"
+    s << "shake: " << in.name << " has " << in.joints.size() << " joint values, but hand '"
       << hand.name() << "' has " << hand.num_dofs() << " DOFs";
     throw InputError(s.str());
   }
-  if (!grasp.joints.allFinite() || !grasp.p_WH.allFinite() || !grasp.q_WH.coeffs().allFinite() ||
-      grasp.q_WH.norm() < 1e-9) {
+  if (!in.joints.allFinite() || !in.p_WH.allFinite() || !in.q_WH.coeffs().allFinite() ||
+      in.q_WH.norm() < 1e-9) {
     std::ostringstream s;
-    s << "shake: grasp " << grasp.id << " has a non-finite palm pose or joint value";
+    s << "shake: " << in.name << " has a non-finite palm pose or joint value";
     throw InputError(s.str());
   }
-  // push direction of each contact link: the mean inward normal of its contacts
   std::map<int, Vector3d> push, point;
   std::map<int, int> count;
-  PreparedGrasp out;
-  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
-    const Contact& c = grasp.contacts[i];
+  for (std::size_t i = 0; i < in.contacts.size(); ++i) {
+    const Contact& c = in.contacts[i];
     const int link = hand.FindLink(c.link);
     if (link < 0) {
       std::ostringstream s;
-      s << "shake: grasp " << grasp.id << " contacts[" << i << "].link: expected a link of hand '"
-        << hand.name() << "' (was '" << c.link << "')";
+      s << "shake: " << in.name << " " << in.contacts_key << "[" << i
+        << "].link: expected a link of hand '" << hand.name() << "' (was '" << c.link << "')";
       throw InputError(s.str());
     }
     if (!c.n_W.allFinite() || !c.p_W.allFinite() || c.n_W.norm() < 1e-9) {
       std::ostringstream s;
-      s << "shake: grasp " << grasp.id << " contacts[" << i << "]: non-finite point or zero normal";
+      s << "shake: " << in.name << " " << in.contacts_key << "[" << i
+        << "]: non-finite point or zero normal";
       throw InputError(s.str());
     }
     push.try_emplace(link, Vector3d::Zero()).first->second += c.n_W.normalized();
     point.try_emplace(link, Vector3d::Zero()).first->second += c.p_W;
     ++count[link];
-    out.contact_points_W.push_back(c.p_W);
+    points_W.push_back(c.p_W);
   }
-  out.contact_link_count = static_cast<int>(count.size());
-  std::vector<Vector3d> dirs, points;
+  link_count += static_cast<int>(count.size());
+  PreparedHand out;
+  out.model = &hand;
   for (const auto& [link, n] : push) {
     if (n.norm() < 1e-9) continue;  // normals that cancel: the link only holds
     ContactLink c;
@@ -238,18 +254,53 @@ PreparedGrasp PrepareGrasp(const hand::HandModel& hand, const GraspResult& grasp
     c.u_W = n.normalized();
     c.p_W = point[link] / count[link];
     out.links.push_back(c);
-    dirs.push_back(c.u_W);
-    points.push_back(c.p_W);
   }
+  out.X_WH = in.X_WH;
+  out.X_WL = hand::LinkPoses(hand, out.X_WH, in.joints);
+  return out;
+}
+
+// The hands of a grasp, checked, with the squeeze balanced over the contact links of all of
+// them (both hands of a pair press against each other through the part).
+PreparedGrasp PrepareGrasp(const ShakeHands& hands, const GraspResult& grasp,
+                           const Vector3d& p_WCm, double mu) {
+  const std::string name = "grasp " + std::to_string(grasp.id);
+  if (grasp.pair && !hands.second)
+    throw InputError("shake: " + name + " is a two-hand grasp: the test needs the second hand's "
+                     "model too");
+  if (!grasp.pair && hands.second)
+    throw InputError("shake: " + name + " is a one-hand grasp, but two hands were given");
+  PreparedGrasp out;
+  if (!grasp.pair) {
+    out.hands.push_back(PrepareHand({hands.first, grasp.joints, grasp.p_WH, grasp.q_WH, grasp.X_WH(),
+                                     grasp.contacts, name, "contacts"},
+                                    out.contact_points_W, out.contact_link_count));
+  } else {
+    const HandGrasp& a = grasp.pair->first;
+    const HandGrasp& b = grasp.pair->second;
+    out.hands.push_back(PrepareHand({hands.first, a.joints, a.p_WH, a.q_WH, a.X_WH(), a.contacts,
+                                     name + " first hand", "pair.first.contacts"},
+                                    out.contact_points_W, out.contact_link_count));
+    out.hands.push_back(PrepareHand({hands.second, b.joints, b.p_WH, b.q_WH, b.X_WH(), b.contacts,
+                                     name + " second hand", "pair.second.contacts"},
+                                    out.contact_points_W, out.contact_link_count));
+  }
+  std::vector<Vector3d> dirs, points;
+  for (const PreparedHand& h : out.hands)
+    for (const ContactLink& c : h.links) {
+      dirs.push_back(c.u_W);
+      points.push_back(c.p_W);
+    }
   const std::vector<Vector3d> forces = BalancedSqueeze(dirs, points, p_WCm, mu);
   double top = 0;
-  for (std::size_t i = 0; i < out.links.size(); ++i) top = std::max(top, forces[i].dot(dirs[i]));
-  for (std::size_t i = 0; i < out.links.size(); ++i) {
-    out.links[i].f_W = forces[i];
-    out.links[i].share = forces[i].dot(dirs[i]) / top;
-  }
-  out.X_WH = grasp.X_WH();
-  out.X_WL = hand::LinkPoses(hand, out.X_WH, grasp.joints);
+  for (std::size_t i = 0; i < dirs.size(); ++i) top = std::max(top, forces[i].dot(dirs[i]));
+  std::size_t i = 0;
+  for (PreparedHand& h : out.hands)
+    for (ContactLink& c : h.links) {
+      c.f_W = forces[i];
+      c.share = forces[i].dot(dirs[i]) / top;
+      ++i;
+    }
   return out;
 }
 
@@ -290,7 +341,7 @@ Vector3d PhaseGravity(const ShakePhase& ph, const Isometry3d& X_WH, const ShakeP
 // `offset` is given, it receives the largest distance of a planned contact from the part's
 // collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
 // motion relative to the palm is appended to `frames` (as phase `index`).
-void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const PreparedPart& part,
+void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
               double* squeeze, int index, std::vector<ShakeFrame>& frames) {
   const bool exact = p.mode == ShakeMode::kExactMesh;
@@ -299,8 +350,8 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
   const long settle_steps = std::lround(p.settle_s / dt);
   const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
   sim::DynamicsWorld w({dt, p.solver_iterations});
-  const Rig rig = exact ? shake_internal::BuildExactRig(w, hand, grasp, part, p)
-                        : shake_internal::BuildHullRig(w, hand, grasp, part, p);
+  const Rig rig = exact ? shake_internal::BuildExactRig(w, grasp, part, p)
+                        : shake_internal::BuildHullRig(w, grasp, part, p);
   if (offset) {
     *offset = 0;
     for (const Vector3d& c : grasp.contact_points_W)
@@ -310,7 +361,7 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
   // the moving body: the palm (exact mode; the part stays) or the part (hull mode)
   const int mover = exact ? rig.palm : rig.part;
   const Isometry3d X_WM0 = w.BodyPose(mover);
-  const Matrix3d R_HW = grasp.X_WH.linear().transpose();
+  const Matrix3d R_HW = grasp.X_WH().linear().transpose();
   const long record_every =
       p.record_period_s > 0 ? std::max(1L, std::lround(p.record_period_s / dt)) : 0;
   // the part's motion relative to the palm, the palm held at its grasped pose
@@ -328,7 +379,7 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
   double worst = -1;
   for (long s = 1; s <= steps; ++s) {
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
-    const Vector3d g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH, p, t_hold, hold)
+    const Vector3d g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold)
                                         : Vector3d::Zero();
     const Isometry3d X_WM = w.BodyPose(mover);
     if (exact) {
@@ -381,12 +432,13 @@ void RunPhase(const hand::HandModel& hand, const PreparedGrasp& grasp, const Pre
   }
   // contact links still touching the part
   const auto pairs = w.TouchingPairs(kTouching);
-  for (const ContactLink& c : grasp.links) {
-    const int body = rig.link_body[c.link];
-    if (body < 0) continue;
-    const std::pair<int, int> key(std::min(body, rig.part), std::max(body, rig.part));
-    if (std::binary_search(pairs.begin(), pairs.end(), key)) ++ph.contacts_touching_at_end;
-  }
+  for (std::size_t h = 0; h < grasp.hands.size(); ++h)
+    for (const ContactLink& c : grasp.hands[h].links) {
+      const int body = rig.link_body[h][c.link];
+      if (body < 0) continue;
+      const std::pair<int, int> key(std::min(body, rig.part), std::max(body, rig.part));
+      if (std::binary_search(pairs.begin(), pairs.end(), key)) ++ph.contacts_touching_at_end;
+    }
 }
 
 // "palm -y": the palm axis nearest to a unit direction in the palm frame.
@@ -445,15 +497,15 @@ ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams&
   return o;
 }
 
-ShakeReport ShakePrepared(const hand::HandModel& hand, const PreparedGrasp& grasp,
-                          const PreparedPart& part, const ShakeParams& params) {
+ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
+                          const ShakeParams& params) {
   ShakeReport report;
-  report.phases = MakePhases(grasp.X_WH, params);
+  report.phases = MakePhases(grasp.X_WH(), params);
   double timeline = 0, offset = 0, squeeze = 0;
   for (std::size_t i = 0; i < report.phases.size(); ++i) {
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
-    RunPhase(hand, grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
+    RunPhase(grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
              i == 0 ? &squeeze : nullptr, static_cast<int>(i), report.trajectory);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
@@ -497,20 +549,20 @@ ShakePart ShakePartFromMesh(const sim::TriangleMesh& mesh_P, const Isometry3d& X
   return part;
 }
 
-ShakeReport ShakeTestReport(const hand::HandModel& hand, const GraspResult& grasp,
+ShakeReport ShakeTestReport(const ShakeHands& hands, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params) {
   CheckParams(params);
-  const PreparedGrasp g = PrepareGrasp(hand, grasp, part.p_WCm, params.mu);
+  const PreparedGrasp g = PrepareGrasp(hands, grasp, part.p_WCm, params.mu);
   const PreparedPart prepared = PreparePart(part, params.mode);
-  return ShakePrepared(hand, g, prepared, params);
+  return ShakePrepared(g, prepared, params);
 }
 
-ShakeOutcome ShakeTest(const hand::HandModel& hand, const GraspResult& grasp,
+ShakeOutcome ShakeTest(const ShakeHands& hands, const GraspResult& grasp,
                        const ShakePart& part, const ShakeParams& params) {
-  return ShakeTestReport(hand, grasp, part, params).outcome;
+  return ShakeTestReport(hands, grasp, part, params).outcome;
 }
 
-std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
+std::vector<ShakeReport> ShakeGrasps(const ShakeHands& hands,
                                      const std::vector<GraspResult>& grasps,
                                      const ShakePart& part, const ShakeParams& params,
                                      int threads) {
@@ -522,14 +574,14 @@ std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
   CheckParams(params);
   std::vector<PreparedGrasp> prepared;
   prepared.reserve(grasps.size());
-  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hand, g, part.p_WCm, params.mu));
+  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hands, g, part.p_WCm, params.mu));
   std::vector<ShakeReport> reports(grasps.size());
   if (grasps.empty()) return reports;
   const PreparedPart p = PreparePart(part, params.mode);  // one collision mesh for all
   // each grasp runs in its own worlds: the result does not depend on which thread ran it
   // one grasp per block, each written to its own slot: the result does not depend on the schedule
   sim::ParallelBlocks(static_cast<int>(grasps.size()), 1, threads, [&](int i, int) {
-    reports[i] = ShakePrepared(hand, prepared[i], p, params);
+    reports[i] = ShakePrepared(prepared[i], p, params);
   });
   return reports;
 }

@@ -18,6 +18,14 @@
 //   planner::ShakePart part = planner::ShakePartFromMesh(mesh_P, X_WP, 0.2, {}, 1000);
 //   planner::ShakeReport r = planner::ShakeTestReport(hand, grasp, part, params);
 //   std::vector<planner::ShakeReport> all = planner::ShakeGrasps(hand, grasps, part, params, 4);
+//   planner::ShakeReport two = planner::ShakeTestReport({right, &left}, pair_grasp, part, params);
+//
+// Two hands (a two-hand grasp, GraspResult::pair): both hands hold the part at once, each at its
+// own palm pose and joint angles with its own contacts. Their squeeze is balanced over the union
+// of their contacts; the gravity directions and the slip are those of the first hand's palm.
+// Hull mode: both palms fixed, every contact link of either hand sprung. Exact mode: one moving
+// body carries both palms (the hands keep their distance, as arms holding a part would), each
+// hand's contact fingers driven at their joints.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -137,26 +145,36 @@ struct ShakeReport {
   std::vector<ShakeFrame> trajectory;
 };
 
+/// The hands of the test: `first` holds a one-hand grasp; a two-hand grasp (GraspResult::pair)
+/// needs `second` too (the model of pair->second). Neither is owned: both outlive the call.
+struct ShakeHands {
+  ShakeHands(const hand::HandModel& first_hand, const hand::HandModel* second_hand = nullptr)
+      : first(&first_hand), second(second_hand) {}
+  const hand::HandModel* first;
+  const hand::HandModel* second;
+};
+
 /// Runs every phase, each from the grasped pose (independent trials, concatenated on one
 /// timeline: phase k starts where k-1 ended, each lasting settle_s + duration_s). A phase stops
 /// when the part exceeds slip_m or slip_angle_rad. passed = no phase exceeded; slip = the
 /// largest over all phases; time_to_fall_s = the first exceedance. Deterministic: fixed step,
 /// fresh world per phase. Throws InputError for a grasp whose joints do not match the hand's
 /// DOF count, a contact whose link is not a hand link, a bad part (no triangles, mass <= 0,
-/// non-finite values) or bad parameters.
-ShakeReport ShakeTestReport(const hand::HandModel& hand, const GraspResult& grasp,
+/// non-finite values) or bad parameters, a two-hand grasp without hands.second or a one-hand
+/// grasp with it.
+ShakeReport ShakeTestReport(const ShakeHands& hands, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params);
 
 /// ShakeTestReport for every grasp, over `threads` worker threads (>= 1); the part's collision
 /// mesh is built once. Results are in the order of `grasps` and bitwise independent of the
 /// thread count. Throws like ShakeTestReport (the first bad grasp), or InputError for threads < 1.
-std::vector<ShakeReport> ShakeGrasps(const hand::HandModel& hand,
+std::vector<ShakeReport> ShakeGrasps(const ShakeHands& hands,
                                      const std::vector<GraspResult>& grasps,
                                      const ShakePart& part, const ShakeParams& params,
                                      int threads);
 
 /// ShakeTestReport(...).outcome.
-ShakeOutcome ShakeTest(const hand::HandModel& hand, const GraspResult& grasp,
+ShakeOutcome ShakeTest(const ShakeHands& hands, const GraspResult& grasp,
                        const ShakePart& part, const ShakeParams& params);
 
 /// The part of a scene for the shake test: the mesh (scaled, in its world pose X_WP), the

@@ -79,17 +79,16 @@ double JointTorqueLimit(const std::string& joint, const ShakeParams& p) {
   return p.other_torque_nm;
 }
 
-Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
-                  const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p) {
-  Rig rig;
-  // the part's spinning friction is mu, the hand's the patch's lever: their product is the
-  // soft contact's torsional friction
-  rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
-                                 kHandGroup, p.mu);
+namespace {
+
+// Exact mode, one hand of the grasp: which links move with their own DOF (owner[l] == l) and
+// which are welded to the body of another (0: the palm, the articulation's base).
+std::vector<int> LinkOwners(const PreparedHand& h) {
+  const hand::HandModel& hand = *h.model;
   const int n = hand.num_links();
   // fingers with a contact move; the palm and the other fingers are one rigid body
   std::vector<bool> moving_finger(n, false);
-  for (const ContactLink& c : grasp.links) {
+  for (const ContactLink& c : h.links) {
     const std::string& finger = hand.links()[c.link].finger;
     if (c.link == 0 || finger == "palm") continue;
     for (int l = 0; l < n; ++l)
@@ -97,17 +96,22 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   }
   // a link is an articulation link of its own when its DOF has range (not a metacarpal's few
   // degrees); otherwise it is welded to the body that holds its parent
-  std::vector<int> owner(n, 0);  // link whose body holds link l (0: the palm, the base)
+  std::vector<int> owner(n, 0);
   for (int l = 1; l < n; ++l) {
     const hand::Link& link = hand.links()[l];
     const hand::Dof& dof = hand.dofs()[link.parent_dof];
     owner[l] = moving_finger[l] && dof.upper - dof.lower >= kRigidRange ? l
                                                                          : owner[link.parent_link];
   }
-  // masses: each bone a small fraction of the part, the palm the rest (the hand weighs the part);
-  // the massless intermediate links of multi-DOF joints a thousandth of that
+  return owner;
+}
+
+// Exact mode: the bone masses of one hand (each a small fraction of the part; the massless
+// intermediate links of multi-DOF joints a thousandth of that), 0 for welded links.
+std::vector<double> BoneMasses(const hand::HandModel& hand, const std::vector<int>& owner,
+                               const PreparedPart& part, const ShakeParams& p) {
+  const int n = hand.num_links();
   std::vector<double> mass(n, 0);
-  double links_mass = 0;
   for (int l = 1; l < n; ++l) {
     if (owner[l] != l) continue;
     double volume = 0;
@@ -116,35 +120,39 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
         for (const hand::LinkShape& s : hand.links()[k].shapes) volume += ShapeVolume(s.shape);
     const double bone = p.bone_mass_fraction * part.mass;
     mass[l] = volume > 0 ? std::min(p.link_density * volume, bone) : 1e-3 * bone;
-    links_mass += mass[l];
+  }
+  return mass;
+}
+
+}  // namespace
+
+Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                  const ShakeParams& p) {
+  Rig rig;
+  // the part's spinning friction is mu, the hand's the patch's lever: their product is the
+  // soft contact's torsional friction
+  rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
+                                 kHandGroup, p.mu);
+  // per hand: the owners and bone masses; the palms carry the rest (the hands weigh the part)
+  std::vector<std::vector<int>> owners;
+  std::vector<std::vector<double>> masses;
+  double links_mass = 0;
+  for (const PreparedHand& h : grasp.hands) {
+    owners.push_back(LinkOwners(h));
+    masses.push_back(BoneMasses(*h.model, owners.back(), part, p));
+    for (double m : masses.back()) links_mass += m;
   }
   const double palm_mass = part.mass - links_mass;
 
-  // squeeze forces of the contact links (N, W)
+  // squeeze forces of the contact links of every hand (N, W), balanced together
   double normal_sum = 0;
-  for (const ContactLink& c : grasp.links) normal_sum += c.f_W.dot(c.u_W);
+  for (const PreparedHand& h : grasp.hands)
+    for (const ContactLink& c : h.links) normal_sum += c.f_W.dot(c.u_W);
   const double load = p.gravity + p.amplitude;
   rig.squeeze_n = std::max(p.min_grip_force_n,
                            p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
-  std::vector<Vector3d> force(grasp.links.size());
-  for (std::size_t i = 0; i < grasp.links.size(); ++i)
-    force[i] = rig.squeeze_n / normal_sum * grasp.links[i].f_W;
-
-  // shapes of every body in its frame: the part's principal frame for the palm, the link frame
-  // at the grasped pose for the others
-  std::vector<std::vector<sim::BodyShape>> shapes(n);
-  std::vector<Isometry3d> X_WBody(n);
-  X_WBody[0] = part.X_WB;
-  for (int l = 1; l < n; ++l)
-    if (owner[l] == l) X_WBody[l] = grasp.X_WL[l];
-  for (int l = 0; l < n; ++l) {
-    const Isometry3d X_BL = X_WBody[owner[l]].inverse(Eigen::Isometry) * grasp.X_WL[l];
-    for (const hand::LinkShape& s : hand.links()[l].shapes)
-      shapes[owner[l]].push_back({s.shape, X_BL * s.X_LS});
-  }
 
   sim::ArticulationParams a;
-  a.base.shapes = shapes[0];
   a.base.X_WB = part.X_WB;
   a.base.mass = palm_mass;
   a.base.inertia_B = part.principal_inertia * (palm_mass / part.mass);
@@ -152,95 +160,124 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   a.base.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
   a.base.group = kHandGroup;
   a.base.mask = kPartGroup;
-  std::vector<int> index(n, -1);  // articulation link of hand link l
-  for (int l = 1; l < n; ++l) {
-    if (owner[l] != l) continue;
-    const hand::Link& link = hand.links()[l];
-    const hand::Dof& dof = hand.dofs()[link.parent_dof];
-    sim::ArticulationLink al;
-    al.parent = index[owner[link.parent_link]];
-    al.X_WL = grasp.X_WL[l];
-    al.axis_L = dof.axis_J.normalized();
-    al.mass = mass[l];
-    al.shapes = shapes[l];
-    al.inertia_L = shapes[l].empty() ? Vector3d::Constant(mass[l] * 1e-6)
-                                     : BoxInertia(shapes[l], mass[l]);
-    // at the grasped angle the drive presses with the squeeze torque (so the fingers press the
-    // balanced forces); away from it, it pulls back with stiffness; never beyond the joint's cap
-    const Vector3d o = grasp.X_WL[l].translation();
-    const Vector3d e = grasp.X_WL[l].linear() * al.axis_L;
-    double tau = 0;
-    for (std::size_t i = 0; i < grasp.links.size(); ++i)
-      if (IsAncestorOrSelf(hand, l, grasp.links[i].link))
-        tau += (grasp.links[i].p_W - o).cross(force[i]).dot(e);
-    const double cap = JointTorqueLimit(dof.joint, p);
-    sim::JointAxis::Drive d;
-    d.target = 0;
-    d.feedforward = std::clamp(tau, -cap, cap);
-    d.stiffness = cap / kHoldSpan;
-    d.max_effort = cap;
-    d.time_constant_s = kDriveTime;
-    if (cap > 0) al.drive = d;
-    index[l] = static_cast<int>(a.links.size());
-    a.links.push_back(std::move(al));
+  std::vector<std::vector<int>> indices;  // articulation link of hand h's link l (-1: the base)
+  for (std::size_t h = 0; h < grasp.hands.size(); ++h) {
+    const PreparedHand& ph = grasp.hands[h];
+    const hand::HandModel& hand = *ph.model;
+    const std::vector<int>& owner = owners[h];
+    const int n = hand.num_links();
+    // shapes of every body in its frame: the part's principal frame for the palm, the link frame
+    // at the grasped pose for the others
+    std::vector<std::vector<sim::BodyShape>> shapes(n);
+    std::vector<Isometry3d> X_WBody(n);
+    X_WBody[0] = part.X_WB;
+    for (int l = 1; l < n; ++l)
+      if (owner[l] == l) X_WBody[l] = ph.X_WL[l];
+    for (int l = 0; l < n; ++l) {
+      const Isometry3d X_BL = X_WBody[owner[l]].inverse(Eigen::Isometry) * ph.X_WL[l];
+      for (const hand::LinkShape& s : hand.links()[l].shapes)
+        shapes[owner[l]].push_back({s.shape, X_BL * s.X_LS});
+    }
+    a.base.shapes.insert(a.base.shapes.end(), shapes[0].begin(), shapes[0].end());
+    std::vector<Vector3d> force(ph.links.size());
+    for (std::size_t i = 0; i < ph.links.size(); ++i)
+      force[i] = rig.squeeze_n / normal_sum * ph.links[i].f_W;
+    std::vector<int>& index = indices.emplace_back(n, -1);
+    for (int l = 1; l < n; ++l) {
+      if (owner[l] != l) continue;
+      const hand::Link& link = hand.links()[l];
+      const hand::Dof& dof = hand.dofs()[link.parent_dof];
+      sim::ArticulationLink al;
+      al.parent = index[owner[link.parent_link]];
+      al.X_WL = ph.X_WL[l];
+      al.axis_L = dof.axis_J.normalized();
+      al.mass = masses[h][l];
+      al.shapes = shapes[l];
+      al.inertia_L = shapes[l].empty() ? Vector3d::Constant(al.mass * 1e-6)
+                                       : BoxInertia(shapes[l], al.mass);
+      // at the grasped angle the drive presses with the squeeze torque (so the fingers press the
+      // balanced forces); away from it, it pulls back with stiffness; never beyond the joint's cap
+      const Vector3d o = ph.X_WL[l].translation();
+      const Vector3d e = ph.X_WL[l].linear() * al.axis_L;
+      double tau = 0;
+      for (std::size_t i = 0; i < ph.links.size(); ++i)
+        if (IsAncestorOrSelf(hand, l, ph.links[i].link))
+          tau += (ph.links[i].p_W - o).cross(force[i]).dot(e);
+      const double cap = JointTorqueLimit(dof.joint, p);
+      sim::JointAxis::Drive d;
+      d.target = 0;
+      d.feedforward = std::clamp(tau, -cap, cap);
+      d.stiffness = cap / kHoldSpan;
+      d.max_effort = cap;
+      d.time_constant_s = kDriveTime;
+      if (cap > 0) al.drive = d;
+      index[l] = static_cast<int>(a.links.size());
+      a.links.push_back(std::move(al));
+    }
   }
   const int base = world.AddArticulation(a);
   rig.palm = base;
-  rig.link_body.assign(n, -1);
-  for (int l = 0; l < n; ++l)
-    rig.link_body[l] = owner[l] == 0 ? base : base + 1 + index[owner[l]];
+  for (std::size_t h = 0; h < grasp.hands.size(); ++h) {
+    const std::vector<int>& owner = owners[h];
+    std::vector<int>& body = rig.link_body.emplace_back(owner.size(), -1);
+    for (std::size_t l = 0; l < owner.size(); ++l)
+      body[l] = owner[l] == 0 ? base : base + 1 + indices[h][owner[l]];
+  }
   for (int b = 0; b <= static_cast<int>(a.links.size()); ++b) rig.hand_bodies.push_back(base + b);
   return rig;
 }
 
-Rig BuildHullRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
-                 const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p) {
+Rig BuildHullRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                 const ShakeParams& p) {
   Rig rig;
-  rig.link_body.assign(hand.num_links(), -1);
   const double dt = p.timestep_s;
   const double k = p.max_finger_force_n / p.squeeze_depth_m;  // spring stiffness
   // the drive's spring is explicit in Bullet: keep omega * dt <= 0.5 with the link's mass
   const double min_link_mass = 4 * k * dt * dt;
-  for (int li = 0; li < hand.num_links(); ++li) {
-    const hand::Link& link = hand.links()[li];
-    if (link.shapes.empty()) continue;
-    sim::BodyParams b;
-    for (const hand::LinkShape& s : link.shapes) b.shapes.push_back({s.shape, s.X_LS});
-    b.X_WB = grasp.X_WL[li];
-    b.group = kHandGroup;
-    b.mask = kPartGroup;
-    const auto it = std::find_if(grasp.links.begin(), grasp.links.end(),
-                                 [&](const ContactLink& c) { return c.link == li; });
-    if (it == grasp.links.end()) {
-      // fixed: the palm, links without contact, and links whose contact normals cancel
-      rig.link_body[li] = world.AddBody(b);
-      continue;
+  for (const PreparedHand& h : grasp.hands) {
+    const hand::HandModel& hand = *h.model;
+    std::vector<int>& link_body = rig.link_body.emplace_back(hand.num_links(), -1);
+    for (int li = 0; li < hand.num_links(); ++li) {
+      const hand::Link& link = hand.links()[li];
+      if (link.shapes.empty()) continue;
+      sim::BodyParams b;
+      for (const hand::LinkShape& s : link.shapes) b.shapes.push_back({s.shape, s.X_LS});
+      b.X_WB = h.X_WL[li];
+      b.group = kHandGroup;
+      b.mask = kPartGroup;
+      const auto it = std::find_if(h.links.begin(), h.links.end(),
+                                   [&](const ContactLink& c) { return c.link == li; });
+      if (it == h.links.end()) {
+        // fixed: the palm, links without contact, and links whose contact normals cancel
+        link_body[li] = world.AddBody(b);
+        continue;
+      }
+      double volume = 0;
+      for (const hand::LinkShape& s : link.shapes) volume += ShapeVolume(s.shape);
+      b.mass = std::max(p.link_density * volume, min_link_mass);
+      b.inertia_B = BoxInertia(b.shapes, b.mass);
+      const int body = world.AddBody(b);
+      link_body[li] = body;
+      // constraint frame F at the link origin, x along the push direction
+      const Vector3d u = it->u_W;
+      Vector3d a = u.cross(Vector3d::UnitX());
+      if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
+      sim::JointParams j;
+      j.parent = -1;
+      j.child = body;
+      j.X_WJ.linear().col(0) = u;
+      j.X_WJ.linear().col(1) = a.normalized();
+      j.X_WJ.linear().col(2) = u.cross(a.normalized());
+      j.X_WJ.translation() = h.X_WL[li].translation();
+      const double d = p.squeeze_depth_m;
+      sim::JointAxis& x = j.axes[0];
+      x.lower = -3 * d;  // yields up to 3 d (then stops), advances up to 2 d
+      x.upper = 2 * d;
+      x.stiffness = k;
+      x.damping_ratio = 1;
+      x.equilibrium = it->share * d;  // presses with share * F
+      world.AddJoint(j);
     }
-    double volume = 0;
-    for (const hand::LinkShape& s : link.shapes) volume += ShapeVolume(s.shape);
-    b.mass = std::max(p.link_density * volume, min_link_mass);
-    b.inertia_B = BoxInertia(b.shapes, b.mass);
-    const int body = world.AddBody(b);
-    rig.link_body[li] = body;
-    // constraint frame F at the link origin, x along the push direction
-    const Vector3d u = it->u_W;
-    Vector3d a = u.cross(Vector3d::UnitX());
-    if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
-    sim::JointParams j;
-    j.parent = -1;
-    j.child = body;
-    j.X_WJ.linear().col(0) = u;
-    j.X_WJ.linear().col(1) = a.normalized();
-    j.X_WJ.linear().col(2) = u.cross(a.normalized());
-    j.X_WJ.translation() = grasp.X_WL[li].translation();
-    const double d = p.squeeze_depth_m;
-    sim::JointAxis& x = j.axes[0];
-    x.lower = -3 * d;  // yields up to 3 d (then stops), advances up to 2 d
-    x.upper = 2 * d;
-    x.stiffness = k;
-    x.damping_ratio = 1;
-    x.equilibrium = it->share * d;  // presses with share * F
-    world.AddJoint(j);
   }
   sim::BodyParams b;
   b.hull_B = part.hull_B;
@@ -253,7 +290,8 @@ Rig BuildHullRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
   b.mask = kHandGroup | kPartGroup;
   rig.part = world.AddBody(b);
   rig.squeeze_n = 0;
-  for (const ContactLink& c : grasp.links) rig.squeeze_n += c.share * p.max_finger_force_n;
+  for (const PreparedHand& h : grasp.hands)
+    for (const ContactLink& c : h.links) rig.squeeze_n += c.share * p.max_finger_force_n;
   return rig;
 }
 

@@ -24,9 +24,10 @@ struct PreparedPart {
   std::vector<Eigen::Vector3d> hull_B;               ///< hull mode: hull shrunk by its margin
 };
 
-/// A link of the grasp that has contacts: its push direction (mean inward normal, unit), the
-/// mean contact point, its balanced squeeze force (relative units, normal component >= 1, inside
-/// the friction cone) and its normal share of the squeeze (largest 1).
+/// A link of the grasp that has contacts: its hand (index into PreparedGrasp::hands), its push
+/// direction (mean inward normal, unit), the mean contact point, its balanced squeeze force
+/// (relative units, normal component >= 1, inside the friction cone) and its normal share of the
+/// squeeze (largest 1, over the links of every hand).
 struct ContactLink {
   int link = 0;
   Eigen::Vector3d u_W = Eigen::Vector3d::Zero();
@@ -35,13 +36,21 @@ struct ContactLink {
   double share = 1;
 };
 
-/// A grasp, checked and prepared once: palm and link poses, contact links.
-struct PreparedGrasp {
+/// One hand of a grasp, checked and prepared: its model, palm and link poses, contact links.
+struct PreparedHand {
+  const hand::HandModel* model = nullptr;
   Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> X_WL;
   std::vector<ContactLink> links;            ///< links with contacts whose normals do not cancel
+};
+
+/// A grasp, checked and prepared once: its hands (one, or two for a two-hand grasp; the first's
+/// palm frame is the test's) and every planned contact point.
+struct PreparedGrasp {
+  std::vector<PreparedHand> hands;
   std::vector<Eigen::Vector3d> contact_points_W;
-  int contact_link_count = 0;                ///< distinct links named by the contacts
+  int contact_link_count = 0;                ///< distinct links named by the contacts (all hands)
+  const Eigen::Isometry3d& X_WH() const { return hands.front().X_WH; }
 };
 
 /// What was placed in the world.
@@ -49,22 +58,24 @@ struct Rig {
   int part = -1;                 ///< the part's body
   int palm = -1;                 ///< exact mode: the moving palm body (carries the part's mass)
   std::vector<int> hand_bodies;  ///< exact mode: every dynamic hand body (palm first)
-  std::vector<int> link_body;    ///< body holding each hand link (-1: none)
-  double squeeze_n = 0;          ///< total squeeze the hand aims for
+  /// body holding each link of each hand (-1: none), link_body[hand][link]
+  std::vector<std::vector<int>> link_body;
+  double squeeze_n = 0;          ///< total squeeze the hands aim for
 };
 
-/// Exact mode: the part as a static exact mesh; the hand as one articulation: its base the palm
-/// (with the links of fingers without contact and of joints with less than 0.15 rad of range)
-/// carrying the part's mass and inertia about its centre of mass, and one revolute link per DOF
-/// of every finger with a contact, each driven by a torque-limited servo that presses with the
-/// balanced squeeze at the grasped pose.
-Rig BuildExactRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
-                  const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& params);
+/// Exact mode: the part as a static exact mesh; the hands as one articulation: its base the
+/// palms (with the links of fingers without contact and of joints with less than 0.15 rad of
+/// range) carrying the part's mass and inertia about its centre of mass, and one revolute link
+/// per DOF of every finger with a contact, each driven by a torque-limited servo that presses
+/// with the balanced squeeze at the grasped pose.
+Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                  const ShakeParams& params);
 
 /// Hull mode (the implementation before issue 11): the part as a dynamic convex hull, every
-/// link without a contact fixed, every contact link pressed by a spring along its push direction.
-Rig BuildHullRig(sim::DynamicsWorld& world, const hand::HandModel& hand,
-                 const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& params);
+/// link without a contact fixed (of every hand), every contact link pressed by a spring along
+/// its push direction.
+Rig BuildHullRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                 const ShakeParams& params);
 
 /// Joint torque limit (N m) of a hand joint, by its name (see ShakeParams).
 double JointTorqueLimit(const std::string& joint, const ShakeParams& params);

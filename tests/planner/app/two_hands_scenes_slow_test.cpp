@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "planner/app/app.h"
@@ -67,13 +68,9 @@ std::string ErrorOf(const std::function<void()>& f) {
   return "no error";
 }
 
-TEST(TunnelConsoleTwoHandsScene, RefusesToShakeResumeOrRunOnATimeBudgetWithAMessage) {
+TEST(TunnelConsoleTwoHandsScene, RefusesToResumeOrRunOnATimeBudgetWithAMessage) {
   planner::SceneSpec scene = planner::LoadScene(kScenes + "tunnel_console_two_hands.yaml");
   const SceneMeshes meshes = PrepareSceneMeshes(scene);
-  scene.shake.enabled = true;
-  EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes); }),
-              HasSubstr("two-hand grasps are not shaken yet"));
-  scene.shake.enabled = false;
   scene.planner.grasps.reset();
   scene.planner.time_s = 10;
   EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes); }),
@@ -83,7 +80,112 @@ TEST(TunnelConsoleTwoHandsScene, RefusesToShakeResumeOrRunOnATimeBudgetWithAMess
   planner::PlanControl control;
   control.resume = &earlier;
   EXPECT_THAT(ErrorOf([&] { PlanScene(scene, meshes, {}, control); }),
-              HasSubstr("two-hand plans cannot be resumed yet"));
+              AllOf(StartsWith(scene.file + ":"),
+                    HasSubstr("a two-hand plan cannot be resumed: its grasps.json keeps only the "
+                              "pairs")));
+}
+
+// The scene planned with `grasps` samples per hand on two threads, no pictures.
+PlannedScene PlanTwoHandScene(const std::string& file, int grasps, bool shake = false) {
+  planner::SceneSpec scene = planner::LoadScene(kScenes + file);
+  scene.planner.grasps = grasps;
+  scene.planner.threads = 2;
+  scene.output.png = false;
+  scene.shake.enabled = shake;
+  scene.shake.top = 3;
+  return PlanScene(scene, PrepareSceneMeshes(scene));
+}
+
+// One hand of a pair as a one-hand grasp (the pair with the other hand taken away).
+planner::GraspResult OneHandOf(const planner::GraspResult& pair, bool first) {
+  const planner::HandGrasp& h = first ? pair.pair->first : pair.pair->second;
+  planner::GraspResult g = pair;
+  g.pair.reset();
+  g.p_WH = h.p_WH;
+  g.q_WH = h.q_WH;
+  g.joints = h.joints;
+  g.contacts = h.contacts;
+  return g;
+}
+
+TEST(BeamTwoHandsScene, BestPairHoldsTheBeamInTheShakeWhereEitherOfItsHandsAloneDropsIt) {
+  const PlannedScene plan = PlanTwoHandScene("beam_two_hands.yaml", 40);
+  ASSERT_TRUE(plan.second.has_value());
+  ASSERT_FALSE(plan.result.grasps.empty());
+  const planner::GraspResult& best = plan.result.grasps.front();
+  ASSERT_TRUE(best.usable()) << best.rejection;
+  ASSERT_TRUE(best.pair.has_value());
+  const SceneMeshes meshes = PrepareSceneMeshes(plan.scene);
+  const planner::ShakeReport both =
+      ShakeGraspReport(plan.scene, meshes, plan.hand, plan.request.X_WP, best, 0);
+  EXPECT_EQ(both.outcome.collision_shape, "convex hull");  // the default mode
+  EXPECT_TRUE(both.outcome.passed) << both.outcome.verdict;
+  // the 9 kg beam with one hand taken away: that hand alone, as a one-hand grasp, drops it
+  planner::ShakeParams params = plan.scene.shake.params;
+  params.mu = best.quality.mu;
+  const planner::ShakePart part = SceneShakePart(plan.scene, meshes, plan.request.X_WP);
+  const planner::ShakeOutcome first =
+      planner::ShakeTest(plan.hand, OneHandOf(best, true), part, params);
+  const planner::ShakeOutcome second =
+      planner::ShakeTest(plan.second->hand, OneHandOf(best, false), part, params);
+  std::cout << "both hands: " << both.outcome.verdict << "\nfirst alone: " << first.verdict
+            << "\nsecond alone: " << second.verdict << "\n";
+  EXPECT_FALSE(first.passed) << first.verdict;
+  EXPECT_FALSE(second.passed) << second.verdict;
+  ASSERT_TRUE(first.time_to_fall_s);
+  ASSERT_TRUE(second.time_to_fall_s);
+}
+
+TEST(BeamTwoHandsScene, ShakeEnabledInTheSceneShakesThePairsAndWritesTheVerdicts) {
+  const PlannedScene plan = PlanTwoHandScene("beam_two_hands.yaml", 20, true);
+  int shaken = 0;
+  for (const planner::GraspResult& g : plan.result.grasps) {
+    if (!g.shake) continue;
+    ++shaken;
+    EXPECT_TRUE(g.pair.has_value());
+    EXPECT_FALSE(g.shake->verdict.empty());
+  }
+  ASSERT_GE(plan.result.summary.usable, 1);
+  EXPECT_EQ(shaken, std::min(3, plan.result.summary.usable));
+  const fs::path dir =
+      fs::temp_directory_path() / ("graspsim_two_hands_shake_" + std::to_string(::getpid()));
+  WritePlanFiles(plan, dir.string());
+  const nlohmann::json doc =
+      nlohmann::json::parse(sim::ReadWholeFile((dir / "grasps.json").string()));
+  ASSERT_TRUE(doc["grasps"][0].contains("shake"));
+  EXPECT_EQ(doc["grasps"][0]["shake"]["passed"], plan.result.grasps[0].shake->passed);
+  // graspsim shake on the written file: the same outcomes, on another thread count
+  PlanFile file = ReadPlanFile((dir / "grasps.json").string());
+  const SceneMeshes meshes = PrepareSceneMeshes(file.scene);
+  const std::vector<int> again =
+      ShakeGrasps(file.scene, meshes, SceneHand(file.scene), file.X_WP, file.grasps, 3, 1);
+  ASSERT_EQ(static_cast<int>(again.size()), shaken);
+  for (int i : again) {
+    ASSERT_TRUE(plan.result.grasps[i].shake.has_value());
+    EXPECT_EQ(file.grasps[i].shake->passed, plan.result.grasps[i].shake->passed) << i;
+    EXPECT_EQ(file.grasps[i].shake->verdict, plan.result.grasps[i].shake->verdict) << i;
+  }
+  // plan --resume of the written two-hand plan is refused, naming the scene and why
+  EXPECT_THAT(ErrorOf([&] { ReadPlanToResume(dir.string()); }),
+              AllOf(StartsWith(file.scene.file + ":"), HasSubstr("cannot be resumed")));
+  fs::remove_all(dir);
+}
+
+TEST(TunnelConsoleTwoHandsScene, BestPairIsShakenWithBothHands) {
+  const PlannedScene plan = PlanTwoHandScene("tunnel_console_two_hands.yaml", 60);
+  ASSERT_FALSE(plan.result.grasps.empty());
+  const planner::GraspResult& best = plan.result.grasps.front();
+  ASSERT_TRUE(best.usable()) << best.rejection;
+  ASSERT_TRUE(best.pair.has_value());
+  const planner::ShakeReport r = ShakeGraspReport(plan.scene, PrepareSceneMeshes(plan.scene),
+                                                  plan.hand, plan.request.X_WP, best, 0);
+  std::cout << "console best pair: " << r.outcome.verdict << "\n";
+  // every contact link of both hands is planned in the test
+  std::set<std::string> first, second;
+  for (const planner::Contact& c : best.pair->first.contacts) first.insert(c.link);
+  for (const planner::Contact& c : best.pair->second.contacts) second.insert(c.link);
+  EXPECT_EQ(r.outcome.contacts_planned, static_cast<int>(first.size() + second.size()));
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
 }
 
 }  // namespace

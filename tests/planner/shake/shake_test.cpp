@@ -312,5 +312,134 @@ TEST(ShakeTest, RejectsBadThreadCountsAndParameters) {
   }
 }
 
+// ---- two hands ----------------------------------------------------------------------------
+
+// A bar 40 cm long along y with a 40 x 40 mm section, centred on the origin.
+ShakePart BarPart(double mass) {
+  ShakePart p;
+  p.mesh = Box(0.02);
+  for (Eigen::Vector3d& v : p.mesh.vertices) v.y() *= 10;
+  p.mass = mass;
+  return p;
+}
+
+// The pad hand pinching the bar's x faces at y: its palm at (0, y, 0).
+HandGrasp PadHandAt(double y) {
+  const GraspResult one = PadGrasp();
+  HandGrasp h;
+  h.p_WH = Eigen::Vector3d(0, y, 0);
+  h.joints = one.joints;
+  h.contacts = one.contacts;
+  for (Contact& c : h.contacts) c.p_W.y() = y;
+  return h;
+}
+
+// Two pad hands pinching the bar at y = +-y: the first in the grasp's own fields, contacts the
+// union (as the pair planner writes it).
+GraspResult BarPair(double y) {
+  GraspResult g;
+  g.id = 3;
+  g.pair = HandPair{PadHandAt(y), PadHandAt(-y), 0.1};
+  g.p_WH = g.pair->first.p_WH;
+  g.q_WH = g.pair->first.q_WH;
+  g.joints = g.pair->first.joints;
+  g.contacts = g.pair->first.contacts;
+  g.contacts.insert(g.contacts.end(), g.pair->second.contacts.begin(),
+                    g.pair->second.contacts.end());
+  return g;
+}
+
+// The pair with its second hand taken away: the first hand's grasp alone.
+GraspResult FirstHandAlone(const GraspResult& pair) {
+  GraspResult g = pair;
+  g.pair.reset();
+  g.contacts = pair.pair->first.contacts;
+  return g;
+}
+
+ShakeParams DefaultModeParams(double mu) {
+  ShakeParams p;  // the default mode, the convex hull, at its default time step
+  p.mu = mu;
+  p.duration_s = 0.3;
+  p.oscillation_s = 0.5;
+  return p;
+}
+
+TEST(ShakeTwoHands, BarPinchedByTwoHandsHoldsWhereEitherHandAloneLetsItTurn) {
+  // one pinch 15 cm from the centre of mass is an axle: the bar's weight turns it about the
+  // line between the pads; two pinches 30 cm apart resist that turn with their friction
+  const GraspResult pair = BarPair(0.15);
+  for (ShakeMode mode : {ShakeMode::kConvexHull, ShakeMode::kExactMesh}) {
+    const ShakeParams p = mode == ShakeMode::kConvexHull ? DefaultModeParams(0.8) : FastParams(0.8);
+    const ShakeReport both = ShakeTestReport({PadHand(), &PadHand()}, pair, BarPart(0.3), p);
+    EXPECT_TRUE(both.outcome.passed) << both.outcome.verdict;
+    EXPECT_EQ(both.outcome.contacts_planned, 4);
+    EXPECT_EQ(both.outcome.contacts_touching_at_end, 4);
+    const ShakeReport alone = ShakeTestReport(PadHand(), FirstHandAlone(pair), BarPart(0.3), p);
+    EXPECT_FALSE(alone.outcome.passed) << alone.outcome.verdict;
+    EXPECT_EQ(alone.outcome.contacts_planned, 2);
+    ASSERT_TRUE(alone.outcome.time_to_fall_s);
+  }
+}
+
+TEST(ShakeTwoHands, SqueezeOfBothHandsIsBalancedTogether) {
+  // exact mode: the total squeeze is the part's, whatever the number of hands
+  const ShakeParams p = FastParams(0.8);
+  const ShakeReport both = ShakeTestReport({PadHand(), &PadHand()}, BarPair(0.15), BarPart(0.3), p);
+  EXPECT_NEAR(both.outcome.squeeze_n, 1.4 * 0.3 * (9.81 + 5) / 0.8, 1e-9);
+  // hull mode: every contact link of both hands presses with the full spring force (symmetric)
+  const ShakeReport hull =
+      ShakeTestReport({PadHand(), &PadHand()}, BarPair(0.15), BarPart(0.3), DefaultModeParams(0.8));
+  EXPECT_NEAR(hull.outcome.squeeze_n, 4 * 30.0, 1e-9);
+}
+
+TEST(ShakeTwoHands, ShakesPairsTheSameWhateverTheThreadCount) {
+  std::vector<GraspResult> pairs;
+  for (int i = 0; i < 4; ++i) {
+    GraspResult g = BarPair(0.05 + 0.04 * i);
+    g.id = i;
+    pairs.push_back(g);
+  }
+  const ShakeParams p = DefaultModeParams(0.5);
+  const ShakeHands hands(PadHand(), &PadHand());
+  const std::vector<ShakeReport> one = ShakeGrasps(hands, pairs, BarPart(0.5), p, 1);
+  const std::vector<ShakeReport> three = ShakeGrasps(hands, pairs, BarPart(0.5), p, 3);
+  ASSERT_EQ(one.size(), pairs.size());
+  ASSERT_EQ(three.size(), pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    EXPECT_EQ(one[i].outcome.passed, three[i].outcome.passed) << i;
+    EXPECT_EQ(one[i].outcome.slip_m, three[i].outcome.slip_m) << i;  // bitwise
+    EXPECT_EQ(one[i].outcome.slip_angle_rad, three[i].outcome.slip_angle_rad) << i;
+    EXPECT_EQ(one[i].outcome.verdict, three[i].outcome.verdict) << i;
+    EXPECT_EQ(one[i].outcome.slip_m, ShakeTest(hands, pairs[i], BarPart(0.5), p).slip_m) << i;
+  }
+}
+
+TEST(ShakeTwoHands, RejectsAPairWithoutItsSecondHandAndAOneHandGraspWithTwo) {
+  try {
+    ShakeTest(PadHand(), BarPair(0.15), BarPart(0.3), FastParams(0.8));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp 3 is a two-hand grasp"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(ShakeTest({PadHand(), &PadHand()}, PadGrasp(), BoxPart(0.2), FastParams(0.8)),
+               InputError);
+}
+
+TEST(ShakeTwoHands, NamesTheSecondHandsContactOnAnUnknownLink) {
+  GraspResult g = BarPair(0.15);
+  g.pair->second.contacts[0].link = "thumb_distal";
+  try {
+    ShakeTest({PadHand(), &PadHand()}, g, BarPart(0.3), FastParams(0.8));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp 3 second hand pair.second.contacts[0].link"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("thumb_distal"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace graspsim::planner
