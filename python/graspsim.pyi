@@ -32,8 +32,8 @@ class ShakeOutcome:
     @property
     def time_to_fall_s(self) -> Optional[float]: ...
 
-class HandGrasp:
-    """One hand of a two-hand grasp: its own sample, final pose, joints and contacts."""
+class _HandFields:
+    """Stub only (no such class at runtime): the fields Grasp and HandGrasp both have."""
     @property
     def id(self) -> int: ...
     @property
@@ -49,38 +49,23 @@ class HandGrasp:
     @property
     def matrix(self) -> FloatArray: ...  # (4, 4) X_WH
     @property
-    def joints(self) -> FloatArray: ...  # (dof,) this hand's model order
+    def joints(self) -> FloatArray: ...  # (dof,) the hand's model order
     @property
-    def contacts(self) -> list[Contact]: ...
-    @property
-    def epsilon_alone(self) -> float: ...
+    def contacts(self) -> list[Contact]: ...  # Grasp of two hands: the union, the first's first
     @property
     def approach_distance(self) -> float: ...
     @property
     def palm_gap(self) -> float: ...
 
-class Grasp:
+class HandGrasp(_HandFields):
+    """One hand of a two-hand grasp: its own sample, final pose, joints and contacts."""
+    @property
+    def epsilon_alone(self) -> float: ...
+
+class Grasp(_HandFields):
     """One sample of the planner: final hand pose, joints, contacts and scores."""
     @property
-    def id(self) -> int: ...
-    @property
-    def sample_seed(self) -> int: ...
-    @property
-    def grip(self) -> str: ...
-    @property
-    def roll(self) -> float: ...
-    @property
-    def position(self) -> FloatArray: ...  # (3,)
-    @property
-    def quaternion(self) -> FloatArray: ...  # (4,) w, x, y, z
-    @property
     def pose(self) -> FloatArray: ...  # (7,) x, y, z, qw, qx, qy, qz
-    @property
-    def matrix(self) -> FloatArray: ...  # (4, 4) X_WH
-    @property
-    def joints(self) -> FloatArray: ...  # (dof,)
-    @property
-    def contacts(self) -> list[Contact]: ...  # two hands: the union, the first hand's first
     @property
     def hands(self) -> list[HandGrasp]: ...  # two hands: [first, second]; one hand: []
     @property
@@ -98,11 +83,7 @@ class Grasp:
     @property
     def rejection(self) -> str: ...
     @property
-    def approach_distance(self) -> float: ...
-    @property
     def shake(self) -> Optional[ShakeOutcome]: ...
-    @property
-    def palm_gap(self) -> float: ...
     @property
     def group(self) -> int: ...
     @property
