@@ -447,6 +447,20 @@ py::list Grips(const std::string& name) {
   return out;
 }
 
+// The fields a one-hand grasp and one hand of a pair share: sample, grip, roll and palm pose.
+template <class T>
+void DefPalmFields(py::class_<T>& c, const char* id_doc, const char* roll_doc) {
+  c.def_readonly("id", &T::id, id_doc)
+      .def_readonly("sample_seed", &T::sample_seed)
+      .def_readonly("grip", &T::grip)
+      .def_readonly("roll", &T::roll, roll_doc)
+      .def_property_readonly("position", [](const T& g) { return g.p_WH; }, "palm position (m, world)")
+      .def_property_readonly("quaternion", [](const T& g) {
+            return Eigen::Vector4d(g.q_WH.w(), g.q_WH.x(), g.q_WH.y(), g.q_WH.z()); },
+          "palm orientation (w, x, y, z)")
+      .def_property_readonly("matrix", [](const T& g) { return Matrix(g.X_WH()); }, "palm pose X_WH as a 4 x 4 matrix");
+}
+
 std::string SideName(hand::Side side) { return side == hand::Side::kLeft ? "left" : "right"; }
 
 std::string GraspRepr(const planner::GraspResult& g) {
@@ -503,16 +517,10 @@ void Bind(py::module_& m) {
       .def_readonly("slip_angle_rad", &planner::ShakeOutcome::slip_angle_rad, "largest rotation of the part relative to the palm")
       .def_readonly("time_to_fall_s", &planner::ShakeOutcome::time_to_fall_s, "when it fell; None = held throughout");
 
-  py::class_<planner::HandGrasp>(m, "HandGrasp",
-                                 "One hand of a two-hand grasp: its own sample, final pose, joints and contacts.")
-      .def_readonly("id", &planner::HandGrasp::id, "this hand's sample index")
-      .def_readonly("sample_seed", &planner::HandGrasp::sample_seed)
-      .def_readonly("grip", &planner::HandGrasp::grip)
-      .def_readonly("roll", &planner::HandGrasp::roll, "rotation about this hand's approach direction (rad)")
-      .def_property_readonly("position", [](const planner::HandGrasp& h) { return h.p_WH; }, "palm position (m, world)")
-      .def_property_readonly("quaternion", [](const planner::HandGrasp& h) {
-            return Eigen::Vector4d(h.q_WH.w(), h.q_WH.x(), h.q_WH.y(), h.q_WH.z()); }, "palm orientation (w, x, y, z)")
-      .def_property_readonly("matrix", [](const planner::HandGrasp& h) { return Matrix(h.X_WH()); }, "palm pose X_WH as a 4 x 4 matrix")
+  py::class_<planner::HandGrasp> hand_grasp(m, "HandGrasp",
+                                            "One hand of a two-hand grasp: its own sample, final pose, joints and contacts.");
+  DefPalmFields(hand_grasp, "this hand's sample index", "rotation about this hand's approach direction (rad)");
+  hand_grasp
       .def_readonly("joints", &planner::HandGrasp::joints, "joint angles (rad), this hand's model order")
       .def_readonly("contacts", &planner::HandGrasp::contacts, "this hand's contacts")
       .def_readonly("epsilon_alone", &planner::HandGrasp::epsilon, "epsilon of this hand's contacts alone")
@@ -523,17 +531,10 @@ void Bind(py::module_& m) {
                std::to_string(h.contacts.size()) + " contacts>";
       });
 
-  py::class_<planner::GraspResult>(m, "Grasp", "One sample of the planner: final hand pose, joints, contacts and scores.")
-      .def_readonly("id", &planner::GraspResult::id, "sample index")
-      .def_readonly("sample_seed", &planner::GraspResult::sample_seed)
-      .def_readonly("grip", &planner::GraspResult::grip)
-      .def_readonly("roll", &planner::GraspResult::roll, "rotation about the approach direction (rad)")
-      .def_property_readonly("position", [](const planner::GraspResult& g) { return g.p_WH; }, "palm position (m, world)")
-      .def_property_readonly("quaternion", [](const planner::GraspResult& g) {
-            return Eigen::Vector4d(g.q_WH.w(), g.q_WH.x(), g.q_WH.y(), g.q_WH.z()); },
-          "palm orientation (w, x, y, z)")
+  py::class_<planner::GraspResult> grasp(m, "Grasp", "One sample of the planner: final hand pose, joints, contacts and scores.");
+  DefPalmFields(grasp, "sample index", "rotation about the approach direction (rad)");
+  grasp
       .def_property_readonly("pose", &PoseRow, "palm pose (x, y, z, qw, qx, qy, qz), as a row of PlanResult.poses")
-      .def_property_readonly("matrix", [](const planner::GraspResult& g) { return Matrix(g.X_WH()); }, "palm pose X_WH as a 4 x 4 matrix")
       .def_readonly("joints", &planner::GraspResult::joints, "joint angles (rad), hand model order (PlanResult.dof_names)")
       .def_readonly("contacts", &planner::GraspResult::contacts, "for a two-hand grasp the union, the first hand's first")
       .def_property_readonly("hands", [](const planner::GraspResult& g) {
