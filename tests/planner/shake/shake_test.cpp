@@ -242,6 +242,27 @@ TEST(ShakeTest, IsDeterministic) {
   EXPECT_EQ(a.verdict, b.verdict);
 }
 
+// ShakeGrasps on 1 and on 3 threads, expected bitwise equal and equal to one test per grasp;
+// returns the 1-thread reports.
+std::vector<ShakeReport> ExpectTheSameOnOneAndThreeThreads(const ShakeHands& hands,
+                                                           const std::vector<GraspResult>& grasps,
+                                                           const ShakePart& part,
+                                                           const ShakeParams& p) {
+  const std::vector<ShakeReport> one = ShakeGrasps(hands, grasps, part, p, 1);
+  const std::vector<ShakeReport> three = ShakeGrasps(hands, grasps, part, p, 3);
+  EXPECT_EQ(one.size(), grasps.size());
+  EXPECT_EQ(three.size(), grasps.size());
+  for (std::size_t i = 0; i < grasps.size() && i < one.size() && i < three.size(); ++i) {
+    EXPECT_EQ(one[i].outcome.passed, three[i].outcome.passed) << i;
+    EXPECT_EQ(one[i].outcome.slip_m, three[i].outcome.slip_m) << i;  // bitwise
+    EXPECT_EQ(one[i].outcome.slip_angle_rad, three[i].outcome.slip_angle_rad) << i;
+    EXPECT_EQ(one[i].outcome.verdict, three[i].outcome.verdict) << i;
+    // and each is what a single test of that grasp gives
+    EXPECT_EQ(one[i].outcome.slip_m, ShakeTest(hands, grasps[i], part, p).slip_m) << i;
+  }
+  return one;
+}
+
 TEST(ShakeTest, ShakesManyGraspsTheSameWhateverTheThreadCount) {
   std::vector<GraspResult> grasps;
   for (int i = 0; i < 5; ++i) {
@@ -250,19 +271,9 @@ TEST(ShakeTest, ShakesManyGraspsTheSameWhateverTheThreadCount) {
     g.joints << -0.05 * i, 0.0;  // the left pad opened more and more
     grasps.push_back(g);
   }
-  const ShakeParams p = FastParams(0.5);
-  const std::vector<ShakeReport> one = ShakeGrasps(PadHand(), grasps, BoxPart(0.3), p, 1);
-  const std::vector<ShakeReport> three = ShakeGrasps(PadHand(), grasps, BoxPart(0.3), p, 3);
+  const std::vector<ShakeReport> one =
+      ExpectTheSameOnOneAndThreeThreads(PadHand(), grasps, BoxPart(0.3), FastParams(0.5));
   ASSERT_EQ(one.size(), grasps.size());
-  ASSERT_EQ(three.size(), grasps.size());
-  for (std::size_t i = 0; i < grasps.size(); ++i) {
-    EXPECT_EQ(one[i].outcome.passed, three[i].outcome.passed) << i;
-    EXPECT_EQ(one[i].outcome.slip_m, three[i].outcome.slip_m) << i;  // bitwise
-    EXPECT_EQ(one[i].outcome.slip_angle_rad, three[i].outcome.slip_angle_rad) << i;
-    EXPECT_EQ(one[i].outcome.verdict, three[i].outcome.verdict) << i;
-    // and each is what a single test of that grasp gives
-    EXPECT_EQ(one[i].outcome.slip_m, ShakeTest(PadHand(), grasps[i], BoxPart(0.3), p).slip_m);
-  }
   // the grasp as planned holds; opened by 0.2 rad (8 mm off the face) it does not
   EXPECT_TRUE(one[0].outcome.passed) << one[0].outcome.verdict;
   EXPECT_FALSE(one[4].outcome.passed) << one[4].outcome.verdict;
@@ -400,19 +411,9 @@ TEST(ShakeTwoHands, ShakesPairsTheSameWhateverTheThreadCount) {
     g.id = i;
     pairs.push_back(g);
   }
-  const ShakeParams p = DefaultModeParams(0.5);
-  const ShakeHands hands(PadHand(), &PadHand());
-  const std::vector<ShakeReport> one = ShakeGrasps(hands, pairs, BarPart(0.5), p, 1);
-  const std::vector<ShakeReport> three = ShakeGrasps(hands, pairs, BarPart(0.5), p, 3);
+  const std::vector<ShakeReport> one = ExpectTheSameOnOneAndThreeThreads(
+      {PadHand(), &PadHand()}, pairs, BarPart(0.5), DefaultModeParams(0.5));
   ASSERT_EQ(one.size(), pairs.size());
-  ASSERT_EQ(three.size(), pairs.size());
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    EXPECT_EQ(one[i].outcome.passed, three[i].outcome.passed) << i;
-    EXPECT_EQ(one[i].outcome.slip_m, three[i].outcome.slip_m) << i;  // bitwise
-    EXPECT_EQ(one[i].outcome.slip_angle_rad, three[i].outcome.slip_angle_rad) << i;
-    EXPECT_EQ(one[i].outcome.verdict, three[i].outcome.verdict) << i;
-    EXPECT_EQ(one[i].outcome.slip_m, ShakeTest(hands, pairs[i], BarPart(0.5), p).slip_m) << i;
-  }
 }
 
 TEST(ShakeTwoHands, RejectsAPairWithoutItsSecondHandAndAOneHandGraspWithTwo) {
