@@ -272,8 +272,8 @@ PreparedGrasp PrepareGrasp(const ShakeHands& hands, const GraspResult& grasp,
     throw InputError("shake: " + name + " is a one-hand grasp, but two hands were given");
   PreparedGrasp out;
   if (!grasp.pair) {
-    out.hands.push_back(PrepareHand({hands.first, grasp.joints, grasp.p_WH, grasp.q_WH, grasp.X_WH(),
-                                     grasp.contacts, name, "contacts"},
+    out.hands.push_back(PrepareHand({hands.first, grasp.joints, grasp.p_WH, grasp.q_WH,
+                                     grasp.X_WH(), grasp.contacts, name, "contacts"},
                                     out.contact_points_W, out.contact_link_count));
   } else {
     const HandGrasp& a = grasp.pair->first;
@@ -574,7 +574,8 @@ std::vector<ShakeReport> ShakeGrasps(const ShakeHands& hands,
   CheckParams(params);
   std::vector<PreparedGrasp> prepared;
   prepared.reserve(grasps.size());
-  for (const GraspResult& g : grasps) prepared.push_back(PrepareGrasp(hands, g, part.p_WCm, params.mu));
+  for (const GraspResult& g : grasps)
+    prepared.push_back(PrepareGrasp(hands, g, part.p_WCm, params.mu));
   std::vector<ShakeReport> reports(grasps.size());
   if (grasps.empty()) return reports;
   const PreparedPart p = PreparePart(part, params.mode);  // one collision mesh for all
