@@ -32,8 +32,8 @@ class ShakeOutcome:
     @property
     def time_to_fall_s(self) -> Optional[float]: ...
 
-class Grasp:
-    """One sample of the planner: final hand pose, joints, contacts and scores."""
+class _HandFields:
+    """Stub only (no such class at runtime): the fields Grasp and HandGrasp both have."""
     @property
     def id(self) -> int: ...
     @property
@@ -47,13 +47,31 @@ class Grasp:
     @property
     def quaternion(self) -> FloatArray: ...  # (4,) w, x, y, z
     @property
-    def pose(self) -> FloatArray: ...  # (7,) x, y, z, qw, qx, qy, qz
-    @property
     def matrix(self) -> FloatArray: ...  # (4, 4) X_WH
     @property
-    def joints(self) -> FloatArray: ...  # (dof,)
+    def joints(self) -> FloatArray: ...  # (dof,) the hand's model order
     @property
-    def contacts(self) -> list[Contact]: ...
+    def contacts(self) -> list[Contact]: ...  # Grasp of two hands: the union, the first's first
+    @property
+    def approach_distance(self) -> float: ...
+    @property
+    def palm_gap(self) -> float: ...
+
+class HandGrasp(_HandFields):
+    """One hand of a two-hand grasp: its own sample, final pose, joints and contacts."""
+    @property
+    def epsilon_alone(self) -> float: ...
+
+class Grasp(_HandFields):
+    """One sample of the planner: final hand pose, joints, contacts and scores."""
+    @property
+    def pose(self) -> FloatArray: ...  # (7,) x, y, z, qw, qx, qy, qz
+    @property
+    def hands(self) -> list[HandGrasp]: ...  # two hands: [first, second]; one hand: []
+    @property
+    def second_hand(self) -> Optional[HandGrasp]: ...
+    @property
+    def hand_gap(self) -> Optional[float]: ...  # m, two hands only
     @property
     def epsilon(self) -> float: ...
     @property
@@ -65,11 +83,7 @@ class Grasp:
     @property
     def rejection(self) -> str: ...
     @property
-    def approach_distance(self) -> float: ...
-    @property
     def shake(self) -> Optional[ShakeOutcome]: ...
-    @property
-    def palm_gap(self) -> float: ...
     @property
     def group(self) -> int: ...
     @property
@@ -117,6 +131,10 @@ class PlanResult:
     def interrupted(self) -> bool: ...
     @property
     def hand(self) -> str: ...
+    @property
+    def side(self) -> str: ...  # 'left' or 'right', the (first) hand's
+    @property
+    def second_hand(self) -> Optional[dict[str, Any]]: ...  # hand, side, grip, dof_names; None: one hand
     @property
     def dof_names(self) -> list[str]: ...
     @property

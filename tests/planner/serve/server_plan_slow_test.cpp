@@ -245,11 +245,14 @@ TEST(ServedSession, PlansPairsWithTheSecondHandsPointAndTilt) {
             << skins["second_hand"]["triangles"].size() / 3 << " triangles, " << skin->body.size()
             << " bytes of JSON\n";
 
-  // a pair is not shaken (as graspsim shake)
+  // a pair is shaken with both hands holding the part (as graspsim shake)
   const httplib::Result shake = c.Post("/api/grasps/" + std::to_string(best.id) + "/shake", "",
                                        "application/json");
   ASSERT_TRUE(shake);
-  EXPECT_EQ(shake->status, 422) << shake->body;
+  ASSERT_EQ(shake->status, 200) << shake->body;
+  const json shaken = json::parse(shake->body);
+  EXPECT_TRUE(shaken["outcome"]["verdict"].is_string()) << shake->body;
+  EXPECT_FALSE(shaken["frames"].empty());
 
   // saved: the scene has the second hand's point and tilt and the samples per hand, so `graspsim
   // plan` on it plans the scene `direct` planned

@@ -571,7 +571,7 @@ async function showGrasp(id) {
     (g.pair ? `\npair of first-hand sample ${g.pair.first.id} and second-hand sample ${g.pair.second.id}, ` +
               `hands ${g.pair.hand_gap_mm.toFixed(1)} mm apart` : '') +
     (g.shake ? `\nshake: ${g.shake.verdict}` : '');
-  $('shake').disabled = !!g.pair;  // pairs are not shaken (as graspsim shake)
+  $('shake').disabled = false;  // a pair is shaken with both hands (as graspsim shake)
   $('replay').disabled = true;
   redraw();
   $('replay-time').disabled = true;
