@@ -34,6 +34,7 @@ using nlohmann::json;
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kShakeRecordPeriodS = 1.0 / 30;  // replay frames: 30 per second of the test
+constexpr double kHandRoundM = 1e-5;               // hand meshes sent to 10 um
 
 std::string Dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
@@ -44,11 +45,15 @@ json PoseJson(const Isometry3d& X) {
   return {{"position", Vec(X.translation())}, {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
-// a mesh as flat arrays (three.js BufferGeometry takes them as they are)
-json MeshJson(const sim::TriangleMesh& mesh) {
+// a mesh as flat arrays (three.js BufferGeometry takes them as they are); coordinates rounded to
+// multiples of `round_m` when > 0 (a hand's skin: 10 um keeps it exact on screen and the JSON
+// a third of the size)
+json MeshJson(const sim::TriangleMesh& mesh, double round_m = 0) {
   std::vector<double> v;
   v.reserve(mesh.vertices.size() * 3);
   for (const Vector3d& p : mesh.vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
+  if (round_m > 0)
+    for (double& x : v) x = std::round(x / round_m) * round_m;
   std::vector<int> t;
   t.reserve(mesh.triangles.size() * 3);
   for (const Eigen::Vector3i& f : mesh.triangles) t.insert(t.end(), {f.x(), f.y(), f.z()});
@@ -122,6 +127,7 @@ struct Session::Impl {
   std::map<std::string, std::string> color_bodies;  // per method
   std::map<std::string, std::string> thumbnails;    // "side/index" -> PNG
   std::string meshes_body;
+  std::map<int, std::string> skin_bodies;  // grasp id -> its hands' skins (of the last plan)
 
   std::thread plan_thread;
   std::atomic<bool> cancel{false};
@@ -142,6 +148,28 @@ struct Session::Impl {
 
   // the part pose the page draws (the scene's; the goal of an assembly path)
   Isometry3d X_WP() const { return scene.part.X_WP; }
+
+  // the scene as one of its hands sees it: the first, or the second (app::SecondHandScene: hand,
+  // grip and approach replaced by second_hand's); 409 when the scene has no second hand
+  planner::SceneSpec HandScene(bool second) const {
+    if (!second) return scene;
+    if (!scene.second_hand)
+      throw ApiError(409, "the scene has no second_hand (a one-hand scene: leave \"hand\" out)");
+    return app::SecondHandScene(scene);
+  }
+
+  // takes the hand, grip and approach of a HandScene(second) back into the scene
+  void SetHandScene(bool second, const planner::SceneSpec& s) {
+    if (!second) {
+      scene.hand = s.hand;
+      scene.grip = s.grip;
+      scene.approach = s.approach;
+      return;
+    }
+    scene.second_hand->hand = s.hand;
+    scene.second_hand->grip = s.grip;
+    scene.second_hand->approach = *s.approach;
+  }
 
   // the scene's approach resolved in the part frame: snapped point, normal, direction
   json ApproachJson(const planner::SceneSpec& s) const {
@@ -242,6 +270,7 @@ struct Session::Impl {
                  {"grip", scene.grip},
                  {"grips", grips},
                  {"approach", ApproachJson(scene)},
+                 {"second_hand", SecondHandJson()},
                  {"planner",
                   {{"seed", p.seed},
                    {"time_s", Optional(p.time_s)},
@@ -255,6 +284,17 @@ struct Session::Impl {
                    {"red_m", scene.color.red},
                    {"blue_m", scene.color.blue}}},
                  {"plan", PlanStatus()}});
+  }
+
+  // the second hand's side, size, grip and approach; null for a one-hand scene
+  json SecondHandJson() const {
+    if (!scene.second_hand) return nullptr;
+    const planner::SceneSpec s = HandScene(true);
+    json grips = json::array();
+    const hand::HandModel hand = app::SceneHand(s);  // (kept: grips() refers into it)
+    for (const hand::Grip& g : hand.grips()) grips.push_back(g.name);
+    return {{"hand", HandJson(s)}, {"grip", s.grip}, {"grips", grips},
+            {"approach", ApproachJson(s)}};
   }
 
   Response Meshes() {
@@ -364,12 +404,12 @@ struct Session::Impl {
 
   Response SetApproach(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    planner::SceneSpec s = scene;
+    planner::SceneSpec s = HandScene(c.second_hand);
     planner::ApproachSpec a;
     a.kind = planner::ApproachSpec::Kind::kPoint;
     a.p_PA = c.point_P;
     a.tilt = c.tilt_deg / kRadToDeg;
-    a.line = scene.approach ? scene.approach->line : 0;
+    a.line = s.approach ? s.approach->line : 0;
     s.approach = a;
     json approach;
     try {
@@ -379,13 +419,14 @@ struct Session::Impl {
     }
     // the snapped point is what the planner starts from: keep it (so saving records it)
     s.approach->p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
-    scene = s;
-    return Json({{"approach", approach}});
+    SetHandScene(c.second_hand, s);
+    return Json({{"approach", approach}, {"hand", c.second_hand ? "second" : "first"}});
   }
 
   Response SetGrip(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    const hand::HandModel hand = app::SceneHand(scene);
+    planner::SceneSpec s = HandScene(c.second_hand);
+    const hand::HandModel hand = app::SceneHand(s);
     std::string name;
     for (const hand::Grip& g : hand.grips())
       if (hand::NormalisedName(g.name) == hand::NormalisedName(c.name)) name = g.name;
@@ -394,13 +435,14 @@ struct Session::Impl {
       for (const hand::Grip& g : hand.grips()) names += (names.empty() ? "" : ", ") + g.name;
       throw ApiError(400, "name: unknown grip \"" + c.name + "\" (expected one of " + names + ")");
     }
-    scene.grip = name;
-    return Json({{"grip", name}});
+    s.grip = name;
+    SetHandScene(c.second_hand, s);
+    return Json({{"grip", name}, {"hand", c.second_hand ? "second" : "first"}});
   }
 
   Response SetHand(const ApiCall& c) {
     const std::lock_guard<std::mutex> lock(mutex);
-    planner::SceneSpec s = scene;
+    planner::SceneSpec s = HandScene(c.second_hand);
     if (c.name == "left") s.hand.choice.side = hand::Side::kLeft;
     if (c.name == "right") s.hand.choice.side = hand::Side::kRight;
     if (!c.size.empty()) {
@@ -424,17 +466,29 @@ struct Session::Impl {
     } catch (const InputError& e) {
       throw ApiError(422, e.what());
     }
-    scene = s;
-    return Json({{"hand", HandJson(scene)}});
+    SetHandScene(c.second_hand, s);
+    return Json({{"hand", HandJson(s)}, {"which", c.second_hand ? "second" : "first"}});
   }
 
   Response StartHand() {
     planner::SceneSpec s;
+    std::optional<planner::SceneSpec> second;
     {
       const std::lock_guard<std::mutex> lock(mutex);
       s = scene;
+      if (scene.second_hand) second = HandScene(true);
     }
-    // the open hand where the planner starts (roll 0), as graspsim render draws it, part frame
+    json out = StartHandJson(s);
+    if (second) {
+      const json two = StartHandJson(*second);
+      out["second_hand"] = two["hand"];
+      out["second_palm_pose"] = two["palm_pose"];
+    }
+    return Json(out);
+  }
+
+  // the open hand where the planner starts (roll 0), as graspsim render draws it, part frame
+  json StartHandJson(planner::SceneSpec s) const {
     s.assembly_path.clear();
     s.part.X_WP = Isometry3d::Identity();
     planner::RequireForPlanning(s);
@@ -443,8 +497,8 @@ struct Session::Impl {
     request.settings.grasps = 1;
     const planner::Planner planner(request, hand);
     const Isometry3d X_PH = planner.StartPalmPose(0.0);
-    return Json({{"hand", MeshJson(HandSurface(hand, hand.GetGrip(s.grip).q_open, X_PH))},
-                 {"palm_pose", PoseJson(X_PH)}});
+    return {{"hand", MeshJson(HandSurface(hand, hand.GetGrip(s.grip).q_open, X_PH), kHandRoundM)},
+            {"palm_pose", PoseJson(X_PH)}};
   }
 
   Response StartPlan(const ApiCall& c) {
@@ -457,6 +511,9 @@ struct Session::Impl {
     if (c.seed) s.planner.seed = *c.seed;
     s.planner.threads = threads;
     s.shake.enabled = false;  // the page shakes the grasp the user picks
+    if (s.second_hand && !s.planner.grasps)
+      throw ApiError(422, "grasps: required for a two-hand scene (pairs plan a sample count per "
+                          "hand; a time budget alone is not enough)");
     try {
       planner::RequireForPlanning(s);
       (void)app::ScenePlanRequest(s, meshes, app::SceneHand(s));
@@ -498,8 +555,13 @@ struct Session::Impl {
       const std::lock_guard<std::mutex> lock(mutex);
       samples.store(result->result.summary.samples);
       seconds.store(result->result.summary.seconds);
+      // the final counts (a two-hand plan counts pairs, which the live counts do not see)
+      counts->force_closure.store(result->result.summary.force_closure);
+      counts->usable.store(result->result.summary.usable);
+      if (result->result.summary.best_epsilon) counts->best_epsilon.store(*result->result.summary.best_epsilon);
       state = result->result.summary.interrupted ? "cancelled" : "done";
       planned = std::move(result);
+      skin_bodies.clear();
     } catch (const std::exception& e) {
       const std::lock_guard<std::mutex> lock(mutex);
       seconds.store(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -543,15 +605,50 @@ struct Session::Impl {
     out["mu"] = g.quality.mu;
     out["cone_half_angle_deg"] = std::atan(g.quality.mu) * kRadToDeg;
     out["palm_gap_mm"] = g.palm_gap * 1e3;
+    out["pair"] = nullptr;
+    if (g.pair) {
+      const auto hand_json = [&](const planner::HandGrasp& h) {
+        return json{{"id", h.id},
+                    {"grip", h.grip},
+                    {"roll_deg", h.roll * kRadToDeg},
+                    {"palm_pose", PoseJson(X_PW * h.X_WH())},
+                    {"joints", std::vector<double>(h.joints.data(), h.joints.data() + h.joints.size())},
+                    {"contacts", h.contacts.size()},
+                    {"epsilon", h.epsilon},
+                    {"palm_gap_mm", h.palm_gap * 1e3}};
+      };
+      out["pair"] = {{"first", hand_json(g.pair->first)},
+                     {"second", hand_json(g.pair->second)},
+                     {"hand_gap_mm", g.pair->hand_gap * 1e3}};
+    }
     return Json(out);
   }
 
-  Response GraspHand(int id) {
+  // the grasp's hand (and the second hand of a pair) as link shapes or skin, part frame; the
+  // skins are kept per grasp (a grasp's skin costs tens of ms, its JSON is hundreds of kB)
+  Response GraspHand(int id, HandLook look) {
     const auto found = FindGrasp(id);  // (no structured binding: clang 14 cannot capture one)
     const std::shared_ptr<app::PlannedScene>& plan = found.first;
     const planner::GraspResult& g = found.second;
-    const Isometry3d X_PH = plan->request.X_WP.inverse(Eigen::Isometry) * g.X_WH();
-    return Json({{"hand", MeshJson(HandSurface(plan->hand, g.joints, X_PH))}});
+    if (look == HandLook::kSkin) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (planned == plan)
+        if (auto it = skin_bodies.find(id); it != skin_bodies.end())
+          return {200, "application/json", it->second};
+    }
+    const Isometry3d X_PW = plan->request.X_WP.inverse(Eigen::Isometry);
+    json out = {{"hand", MeshJson(HandSurface(plan->hand, g.joints, X_PW * g.X_WH(), look), kHandRoundM)},
+                {"look", look == HandLook::kSkin ? "skin" : "links"}};
+    if (g.pair && plan->second)
+      out["second_hand"] = MeshJson(
+          HandSurface(plan->second->hand, g.pair->second.joints, X_PW * g.pair->second.X_WH(), look),
+          kHandRoundM);
+    std::string body = Dump(out);
+    if (look == HandLook::kSkin) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (planned == plan) skin_bodies[id] = body;
+    }
+    return {200, "application/json", std::move(body)};
   }
 
   Response GraspImage(int id) {
@@ -620,20 +717,28 @@ struct Session::Impl {
     // the scene with the session's choices, its paths relative to the output folder
     planner::SceneChoices choices;
     choices.name = s.name;
-    choices.side = s.hand.choice.side;
-    choices.percentile = s.hand.percentile;
-    if (s.hand.percentile.empty()) {
-      choices.length_m = s.hand.choice.length_m;
-      choices.breadth_m = s.hand.choice.breadth_m;
-    }
-    choices.grip = s.grip;
-    // a suggestion or an explicit direction is saved as the point and tilt it resolves to
-    const json approach = ApproachJson(s);
-    choices.p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
-    choices.tilt = s.approach->tilt;
+    // one hand's side, size, grip and approach; a suggestion is saved as the point it resolves
+    // to, an explicit direction as it is
+    const auto hand_choices = [this](const planner::SceneSpec& h, planner::HandChoices& out) {
+      out.side = h.hand.choice.side;
+      out.percentile = h.hand.percentile;
+      if (h.hand.percentile.empty()) {
+        out.length_m = h.hand.choice.length_m;
+        out.breadth_m = h.hand.choice.breadth_m;
+      }
+      out.grip = h.grip;
+      const json approach = ApproachJson(h);
+      out.p_PA = Vector3d(approach["snapped"][0], approach["snapped"][1], approach["snapped"][2]);
+      out.tilt = h.approach->tilt;
+      out.direction_P = h.approach->direction_P;
+    };
+    hand_choices(s, choices);
+    if (s.second_hand) hand_choices(app::SecondHandScene(s), choices.second_hand.emplace());
     choices.seed = s.planner.seed;
     if (plan) {
-      choices.grasps = plan->result.summary.samples;  // the samples done: plan reproduces them
+      // the samples done: plan reproduces them (a two-hand plan: its samples per hand; its
+      // summary counts pairs)
+      choices.grasps = plan->second ? plan->scene.planner.grasps : plan->result.summary.samples;
     } else {
       choices.grasps = s.planner.grasps;
       choices.time_s = s.planner.time_s;
@@ -694,7 +799,8 @@ struct Session::Impl {
       }
       case Endpoint::kGrasps: return Grasps();
       case Endpoint::kGrasp: return Grasp(c.index);
-      case Endpoint::kGraspHand: return GraspHand(c.index);
+      case Endpoint::kGraspHand: return GraspHand(c.index, HandLook::kLinks);
+      case Endpoint::kGraspSkin: return GraspHand(c.index, HandLook::kSkin);
       case Endpoint::kGraspImage: return GraspImage(c.index);
       case Endpoint::kShake: return Shake(c.index);
       case Endpoint::kSave: return Save(c);
