@@ -330,7 +330,7 @@ test("a two-hand session: the second hand's point and tilt, pairs planned, both 
       assert.equal((await stateOf(page)).hands, 2);
       assert.ok(g.pair.second.palm_pose.position[0] < 0 && g.pair.first.palm_pose.position[0] > 0);
       assert.match(await page.locator('#grasp-detail').textContent(), /pair of first-hand sample \d+ and second-hand sample \d+/);
-      assert.equal(await page.locator('#shake').isDisabled(), true);
+      assert.equal(await page.locator('#shake').isDisabled(), false);  // a pair is shaken with both hands
       await shot(page, 'pair');
       // the pair's two skins (82k triangles, 8-15 s in software WebGL) only when the screenshots
       // are kept (the README's): the one-hand skin step above and serve_tests_slow cover them

@@ -87,7 +87,7 @@ TEST(ServedSession, PlansShakesAndSavesAScenePlanReproduces) {
   ASSERT_GE(g["contact_points"].size(), 2u);
   for (const json& k : g["contact_points"]) {
     const Eigen::Vector3d n(k["normal"][0], k["normal"][1], k["normal"][2]);
-    EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-6);  // unit up to the record's 1e-7 per component
   }
   EXPECT_NEAR(g["cone_half_angle_deg"].get<double>(), std::atan(g["mu"].get<double>()) * 180 / M_PI, 1e-9);
   EXPECT_GT(JsonOf(c.Get("/api/grasps/" + std::to_string(best) + "/hand"))["hand"]["triangles"].size(), 1000u);
