@@ -462,8 +462,9 @@ std::string WithShakeOutcomes(const std::string& text, const std::string& path,
                               const std::vector<std::pair<int, ShakeOutcome>>& outcomes) {
   json doc = ParseDocument(text, path);
   json& list = doc["grasps"];
+  if (!list.is_array()) throw InputError(path + ": grasps: expected an array of grasps");
   for (const auto& [i, outcome] : outcomes) {
-    if (!list.is_array() || i < 0 || i >= static_cast<int>(list.size()))
+    if (i < 0 || i >= static_cast<int>(list.size()))
       throw InputError(path + ": grasps[" + std::to_string(i) + "] does not exist");
     list[i]["shake"] = ShakeJson(outcome);
   }

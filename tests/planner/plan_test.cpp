@@ -289,12 +289,17 @@ TEST(Plan, KeepsTheSameExamplesAndCountsWhateverTheThreadCount) {
 // every recorded number on the 1e-7 grid (RoundForRecord), so the file holds what was scored
 bool OnTheRecordGrid(double x) { return x == RoundForRecord(x); }
 
-TEST(Plan, RecordsOnTheRecordGridAndScoresWhatItRecords) {
-  const hand::HandModel hand = Gripper();
+// the box request with `grasps` samples, every sample kept
+PlanRequest EveryBoxSample(int grasps) {
   PlanRequest r = BoxRequest(0.02);
-  r.settings.grasps = 30;
+  r.settings.grasps = grasps;
   r.settings.rejected_examples = -1;
-  const PlanResult result = Plan(r, hand);
+  return r;
+}
+
+TEST(Plan, RecordsOnTheRecordGridAndScoresWhatItRecords) {
+  const PlanRequest r = EveryBoxSample(30);
+  const PlanResult result = Plan(r, Gripper());
   const std::vector<GraspResult> back =
       ParseGraspsJson(GraspsJson(InfoOf(r, result), result.summary, result.grasps), "grasps.json");
   ASSERT_EQ(back.size(), result.grasps.size());
@@ -321,11 +326,8 @@ TEST(Plan, RecordsOnTheRecordGridAndScoresWhatItRecords) {
 }
 
 TEST(GraspsJson, WritesEachGraspOnALineOfItsOwn) {
-  const hand::HandModel hand = Gripper();
-  PlanRequest r = BoxRequest(0.02);
-  r.settings.grasps = 10;
-  r.settings.rejected_examples = -1;
-  const PlanResult result = Plan(r, hand);
+  const PlanRequest r = EveryBoxSample(10);
+  const PlanResult result = Plan(r, Gripper());
   const std::string text = GraspsJson(InfoOf(r, result), result.summary, result.grasps);
   std::size_t lines = 0;
   for (std::size_t at = text.find("\n    {\"approach_distance\""); at != std::string::npos;
