@@ -135,6 +135,11 @@ struct DynamicsWorld::Impl {
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  // this world's anchor for joints to the world (parent -1), never added to the world. Bullet's
+  // own btTypedConstraint::getFixedBody() is one static body for the whole program: adding a
+  // constraint appends to its constraint list, a data race when worlds are built on several
+  // threads (TSan caught it in the two-hand shake)
+  btRigidBody ground{0, nullptr, nullptr};
   std::vector<Body> bodies;
   std::vector<Joint> joints;
   std::vector<Articulation> articulations;
@@ -297,7 +302,8 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
   const btTransform in_child = b.getCenterOfMassTransform().inverse() * X_WJ;
   Impl::Joint j;
   if (p.parent == -1) {
-    j.constraint = std::make_unique<btGeneric6DofSpring2Constraint>(b, in_child);
+    j.constraint =
+        std::make_unique<btGeneric6DofSpring2Constraint>(impl_->ground, b, X_WJ, in_child);
   } else {
     btRigidBody& a = *impl_->bodies[p.parent].body;
     const btTransform in_parent = a.getCenterOfMassTransform().inverse() * X_WJ;

@@ -45,7 +45,7 @@ function(graspsim_tests folder name)
   endforeach()
 endfunction()
 
-graspsim_tests(sim sim_tests graspsim::sim)
+graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET)  # Bullet: one test checks its globals
 graspsim_tests(hand hand_tests graspsim::hand)
 graspsim_tests(planner/quality quality_tests graspsim::quality)
 graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json)

@@ -1,9 +1,15 @@
 // sim::DynamicsWorld: bodies on exact static meshes, joints with servos, determinism.
 #include "sim/dynamics_world.h"
 
+#include <BulletDynamics/ConstraintSolver/btTypedConstraint.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <latch>
+#include <thread>
+#include <vector>
 
 #include "sim/error.h"
 #include "sim/triangle_mesh.h"
@@ -76,6 +82,59 @@ TEST(DynamicsWorld, DriveTurnsTheChildToItsTargetAboutTheJointAxis) {
   EXPECT_NEAR(turn.angle(), 0.3, 1e-3);
   EXPECT_NEAR(turn.axis().dot(Vector3d(0, 0, -1)), 1.0, 1e-6);
 }
+
+// 40 capsules, each hinged to the world and turned by its drive for 0.25 s: the angles reached.
+std::vector<double> DrivenAngles() {
+  DynamicsWorld w({1.0 / 240, 20});
+  constexpr int kBodies = 40;
+  for (int i = 0; i < kBodies; ++i) {
+    JointParams j;
+    j.child = w.AddBody(Capsule(0.05 * i));
+    j.parent = -1;
+    j.X_WJ = At(Vector3d(0, 0, 0.05 * i));
+    j.axes[3].lower = -1;
+    j.axes[3].upper = 1;
+    j.axes[3].drive = JointAxis::Drive{0.3, 0.0, 1.0, 1.0, 0.02};
+    w.AddJoint(j);
+  }
+  for (int s = 0; s < 60; ++s) w.Step();
+  std::vector<double> angles;
+  for (int i = 0; i < kBodies; ++i) angles.push_back(w.JointPosition(i, 3));
+  return angles;
+}
+
+// Bullet's one-body constraints hang on btTypedConstraint::getFixedBody(), one static body
+// for the whole program whose constraint list every world would append to
+TEST(DynamicsWorld, JointsToTheWorldLeaveBulletsProgramWideFixedBodyAlone) {
+  const int before = btTypedConstraint::getFixedBody().getNumConstraintRefs();
+  DynamicsWorld w({1.0 / 240, 20});
+  JointParams j;
+  j.child = w.AddBody(Capsule(0.0));
+  w.AddJoint(j);
+  EXPECT_EQ(btTypedConstraint::getFixedBody().getNumConstraintRefs(), before);
+}
+
+// Each world has its own anchor for joints to the world, so worlds built on several threads at once neither race
+// (the TSan build runs this test) nor differ from one built alone
+TEST(DynamicsWorld, WorldsWithJointsToTheWorldBuiltOnSeveralThreadsAtOnceGiveTheSameMotion) {
+  const std::vector<double> alone = DrivenAngles();
+  EXPECT_NEAR(alone.front(), 0.3, 0.05);  // on its way to the drive's target
+  constexpr int kThreads = 4, kWorlds = 10;
+  std::vector<std::vector<std::vector<double>>> angles(kThreads);
+  std::latch start(kThreads);  // all threads build their first world at once
+  std::vector<std::thread> pool;
+  for (int t = 0; t < kThreads; ++t)
+    pool.emplace_back([&angles, &start, t] {
+      start.arrive_and_wait();
+      for (int i = 0; i < kWorlds; ++i) angles[t].push_back(DrivenAngles());
+    });
+  for (std::thread& t : pool) t.join();
+  for (const auto& worlds : angles) {
+    ASSERT_EQ(worlds.size(), static_cast<size_t>(kWorlds));
+    for (const std::vector<double>& a : worlds) EXPECT_EQ(a, alone);
+  }
+}
+
 // A base capsule with one capsule link hinged about its own x axis 3 cm along +y of the base.
 ArticulationParams Arm(double height) {
   ArticulationParams a;
