@@ -36,7 +36,7 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShapeInEveryGrip) {
             testing::ShapeSurfacePoints(hand, testing::SomePalmPose(), q);
         ASSERT_GT(points.size(), 200u);
         int outside = 0;
-        for (const Eigen::Vector3d& p : points) outside += testing::WindingNumber(skin, p) < 0.5;
+        for (const Eigen::Vector3d& p : points) outside += !testing::Inside(skin, p);
         EXPECT_EQ(outside, 0) << grip.name << (side == Side::kLeft ? " (left)" : "") << ": of "
                               << points.size() << " points";
       }

@@ -20,7 +20,7 @@ using Eigen::Vector3d;
 using testing::ShapeSurfacePoints;
 using testing::SignedVolume;
 using testing::SomePalmPose;
-using testing::WindingNumber;
+using testing::Inside;
 
 TEST(HandSkin, IsClosedAndWoundOutwardOpenAndClosed) {
   // one grip here, open and closed; every grip of both hands in the slow tests
@@ -43,11 +43,9 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
   const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
   const std::vector<Vector3d> points = ShapeSurfacePoints(hand, SomePalmPose(), q);
   ASSERT_GT(points.size(), 200u);
-  // every third point here (each link still has dozens); every point in the slow tests
-  int outside = 0, checked = 0;
-  for (std::size_t i = 0; i < points.size(); i += 3, ++checked)
-    outside += WindingNumber(skin, points[i]) < 0.5;
-  EXPECT_EQ(outside, 0) << "of " << checked << " points";
+  int outside = 0;
+  for (const Vector3d& p : points) outside += !Inside(skin, p);
+  EXPECT_EQ(outside, 0) << "of " << points.size() << " points";
 }
 
 TEST(HandSkin, LiesWithinTheBlendOfTheLinkShapes) {
@@ -85,10 +83,10 @@ TEST(HandSkin, FollowsTheJointAngles) {
   const sim::TriangleMesh closed = HandSkin(hand, Isometry3d::Identity(), grip.q_closed);
   const Vector3d open_tip = tip_centre(grip.q_open), closed_tip = tip_centre(grip.q_closed);
   ASSERT_GT((open_tip - closed_tip).norm(), 0.03);
-  EXPECT_GT(WindingNumber(open, open_tip), 0.5);
-  EXPECT_LT(WindingNumber(open, closed_tip), 0.5);
-  EXPECT_GT(WindingNumber(closed, closed_tip), 0.5);
-  EXPECT_LT(WindingNumber(closed, open_tip), 0.5);
+  EXPECT_TRUE(Inside(open, open_tip));
+  EXPECT_FALSE(Inside(open, closed_tip));
+  EXPECT_TRUE(Inside(closed, closed_tip));
+  EXPECT_FALSE(Inside(closed, open_tip));
   // and the whole skin moves with the palm pose: a rigid motion moves every vertex rigidly
   const sim::TriangleMesh moved = HandSkin(hand, SomePalmPose(), grip.q_open);
   const sim::TriangleMesh at_origin = HandSkin(hand, Isometry3d::Identity(), grip.q_open);
@@ -110,7 +108,7 @@ TEST(HandSkin, KeepsNeighbouringFingersApart) {
   // outside either capsule)
   const Vector3d index_mid = 0.5 * (origin("index_middle") + origin("index_distal"));
   const Vector3d middle_mid = 0.5 * (origin("middle_middle") + origin("middle_distal"));
-  EXPECT_LT(WindingNumber(skin, 0.5 * (index_mid + middle_mid)), 0.5);
+  EXPECT_FALSE(Inside(skin, 0.5 * (index_mid + middle_mid)));
 }
 
 TEST(HandSkin, FillsTheCreaseOfABentJointWithARoundedBlend) {
@@ -129,9 +127,9 @@ TEST(HandSkin, FillsTheCreaseOfABentJointWithARoundedBlend) {
   const Vector3d p_W = LinkPoses(hand, Isometry3d::Identity(), q)[proximal] * p_L;
   SkinParams params;
   params.cell_m = 0.00075;
-  EXPECT_GT(WindingNumber(HandSkin(hand, Isometry3d::Identity(), q, params), p_W), 0.5);
+  EXPECT_TRUE(Inside(HandSkin(hand, Isometry3d::Identity(), q, params), p_W));
   params.blend_m = 0;
-  EXPECT_LT(WindingNumber(HandSkin(hand, Isometry3d::Identity(), q, params), p_W), 0.5);
+  EXPECT_FALSE(Inside(HandSkin(hand, Isometry3d::Identity(), q, params), p_W));
 }
 
 TEST(HandSkin, RefusesAWrongJointCountAndBadParameters) {

@@ -1,9 +1,11 @@
 #pragma once
 // Checks of closed meshes against the hand's link shapes, shared by the skin tests.
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <variant>
 #include <vector>
 
@@ -17,18 +19,45 @@ namespace graspsim::hand::testing {
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-// Generalised winding number of a closed mesh about p (1 inside, 0 outside), by the solid
-// angles of its triangles (Van Oosterom and Strackee 1983).
-inline double WindingNumber(const sim::TriangleMesh& m, const Vector3d& p) {
-  double total = 0;
-  for (const Eigen::Vector3i& t : m.triangles) {
-    const Vector3d a = m.vertices[t[0]] - p, b = m.vertices[t[1]] - p, c = m.vertices[t[2]] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    const double num = a.dot(b.cross(c));
-    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    total += 2 * std::atan2(num, den);
+// Whether p lies inside the closed mesh m: the parity of the triangles crossed by a ray from p
+// along +x, or +y or +z when that ray grazes an edge or a vertex (where parity is unreliable).
+// Each triangle is rejected by its bounds first, so a query costs a few ns per triangle: the
+// slow tests ask it of thousands of points against skins of 40k triangles.
+inline bool Inside(const sim::TriangleMesh& m, const Vector3d& p) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    int crossings = 0;
+    bool grazed = false;
+    for (const Eigen::Vector3i& t : m.triangles) {
+      const Vector3d& a = m.vertices[t[0]];
+      const Vector3d& b = m.vertices[t[1]];
+      const Vector3d& c = m.vertices[t[2]];
+      if (std::max({a[axis], b[axis], c[axis]}) < p[axis]) continue;
+      if (std::min({a[u], b[u], c[u]}) > p[u] || std::max({a[u], b[u], c[u]}) < p[u]) continue;
+      if (std::min({a[v], b[v], c[v]}) > p[v] || std::max({a[v], b[v], c[v]}) < p[v]) continue;
+      // signed areas of p with each edge, projected along the ray
+      const auto area = [&](const Vector3d& x, const Vector3d& y) {
+        return (y[u] - x[u]) * (p[v] - x[v]) - (y[v] - x[v]) * (p[u] - x[u]);
+      };
+      const double wa = area(b, c), wb = area(c, a), wc = area(a, b);
+      const double scale = (b - a).cwiseAbs().maxCoeff() * (c - a).cwiseAbs().maxCoeff();
+      const double eps = 1e-12 * scale;
+      if (std::abs(wa + wb + wc) <= eps) continue;  // edge-on to the ray: its neighbours decide
+      if (std::abs(wa) <= eps || std::abs(wb) <= eps || std::abs(wc) <= eps) {
+        if ((wa >= -eps && wb >= -eps && wc >= -eps) || (wa <= eps && wb <= eps && wc <= eps)) {
+          grazed = true;
+          break;
+        }
+        continue;
+      }
+      if ((wa > 0) != (wb > 0) || (wb > 0) != (wc > 0)) continue;
+      const double hit = (wa * a[axis] + wb * b[axis] + wc * c[axis]) / (wa + wb + wc);
+      crossings += hit > p[axis];
+    }
+    if (!grazed) return crossings % 2 == 1;
   }
-  return total / (4 * std::numbers::pi);
+  ADD_FAILURE() << "every axis ray from (" << p.transpose() << ") grazes an edge";
+  return false;
 }
 
 inline double SignedVolume(const sim::TriangleMesh& m) {
