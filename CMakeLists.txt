@@ -41,6 +41,22 @@ find_program(GRASPSIM_LLD ld.lld)
 if(GRASPSIM_LLD)
   add_link_options(-fuse-ld=lld)
 endif()
+# Glue code (the test programs, the CLI's option parsing) is compiled at -O1 in Release: it
+# spends its time in the libraries, which keep -O3, and -O1 compiles a test file in about
+# three quarters of the time (measured on results_test.cpp 18.2 -> 14.9 s, two_hands_test.cpp
+# 13.6 -> 9.7 s)
+# g++ 12 at -O1 reports false bounds errors inside std::string's inlined copies there (GCC bugs
+# 105329, 105651: "forming offset [32, 33] is out of the bounds [0, 32]"), so that family is off
+# for glue code; the ASan tree checks the same code's bounds at run time
+set(GRASPSIM_GLUE_OPTIONS $<$<CONFIG:Release>:-O1>)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND GRASPSIM_GLUE_OPTIONS -Wno-array-bounds -Wno-restrict -Wno-stringop-overflow)
+endif()
+# clang stamps a precompiled header with its build time unless told not to; without the stamp
+# ccache can serve it (ccache manual, "Precompiled headers")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(GRASPSIM_PCH_OPTIONS -Xclang -fno-pch-timestamp)
+endif()
 # the sanitizer trees' reports need file:line only: clang's line tables cost far less build time
 # than full debug information
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -99,6 +115,18 @@ set(GRASPSIM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/hand/data" CACHE PATH "Built-
 add_subdirectory(sim)
 add_subdirectory(hand)
 add_subdirectory(planner)
+# Eigen and the standard headers every library file uses, parsed once per library instead of
+# once per file, in the clang trees (sanitizers): parsing is a large part of a file's compile time
+# (plan.cpp: 5.2 s of 8.6 s). Not with g++ 12: behind a precompiled header it reports false
+# -Warray-bounds errors inside std::string (mesh_report.cpp, app/render.cpp), which -Werror fails.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  foreach(lib graspsim_sim graspsim_hand graspsim_planner graspsim_quality graspsim_shake
+              graspsim_render graspsim_scene graspsim_app graspsim_serve)
+    target_precompile_headers(${lib} PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm>
+      <functional> <map> <memory> <optional> <sstream> <string> <vector>)
+    target_compile_options(${lib} PRIVATE ${GRASPSIM_PCH_OPTIONS})
+  endforeach()
+endif()
 
 if(GRASPSIM_BUILD_TESTS)
   enable_testing()

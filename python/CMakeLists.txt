@@ -57,5 +57,6 @@ if(GRASPSIM_BUILD_TESTS)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;GRASPSIM_BINARY=$<TARGET_FILE:graspsim>;GRASPSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     FAIL_REGULAR_EXPRESSION "[0-9]+ skipped"
     LABELS "python;slow"
+    COST 40  # seconds: started among the first on a fresh tree (no ctest timings yet), not last
     TIMEOUT 900)
 endif()

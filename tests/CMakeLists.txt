@@ -7,12 +7,11 @@ set(GRASPSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
 target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
+# every test program inherits the glue level (the precompiled header must share its flags)
+target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS})
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  # a precompiled header without its build time in it, so ccache can serve it (ccache manual)
-  target_compile_options(graspsim_test_pch PUBLIC -Xclang -fno-pch-timestamp)
-endif()
+target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})
 
 # graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
 function(graspsim_tests folder name)
@@ -41,7 +40,14 @@ function(graspsim_tests folder name)
     target_compile_definitions(${target} PRIVATE
       GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       GRASPSIM_TEST_DATA_DIR="${GRASPSIM_TEST_DATA_DIR}")
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${kind})
+    # slow tests first on a fresh tree (ctest has no timings of its own yet): a long test
+    # started last keeps one core busy after the other has run out of work
+    set(cost 0)
+    if(kind STREQUAL "slow")
+      set(cost 10)
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 600 LABELS ${kind} COST ${cost})
   endforeach()
 endfunction()
 
@@ -72,5 +78,6 @@ endif()
 find_program(GRASPSIM_NODE node REQUIRED)
 add_test(NAME serve_page_browser
   COMMAND ${GRASPSIM_NODE} --test ${PROJECT_SOURCE_DIR}/tests/planner/serve/page_test.mjs)
-set_tests_properties(serve_page_browser PROPERTIES LABELS "browser;slow" TIMEOUT 600
+# COST: its seconds, so that a fresh tree (no ctest timings yet) starts it first, not last
+set_tests_properties(serve_page_browser PROPERTIES LABELS "browser;slow" TIMEOUT 600 COST 90
   ENVIRONMENT "GRASPSIM_BINARY=$<TARGET_FILE:graspsim>")

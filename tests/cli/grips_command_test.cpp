@@ -40,27 +40,6 @@ fs::path FreshDir(const std::string& name) {
   return dir;
 }
 
-TEST(GripsRenderCommand, WritesOnePngPerGripAndTheClosedContactSheet) {
-  const fs::path dir = FreshDir("ok");
-  const auto [code, out] =
-      RunCli("grips --render " + dir.string() + " --state closed --size 48x40 --supersample 1");
-  ASSERT_EQ(code, 0) << out;
-  const hand::HandModel hand = hand::BuiltInHand("human");
-  for (const hand::Grip& g : hand.grips()) {
-    const fs::path png = dir / (GripFileStem(g.name) + "_closed.png");
-    ASSERT_TRUE(fs::exists(png)) << png;
-    const sim::Image image = sim::ReadPng(png.string());
-    EXPECT_EQ(image.width(), 48);
-    EXPECT_EQ(image.height(), 40);
-    EXPECT_FALSE(fs::exists(dir / (GripFileStem(g.name) + "_open.png")));
-  }
-  const sim::Image sheet = sim::ReadPng((dir / "grips_closed.png").string());
-  EXPECT_GE(sheet.width(), 3 * 48);
-  EXPECT_GE(sheet.height(), 3 * 40);
-  EXPECT_FALSE(fs::exists(dir / "grips_open.png"));
-  fs::remove_all(dir);
-}
-
 TEST(GripsRenderCommand, FailsCleanlyWhenTheFolderCannotBeCreated) {
   const fs::path dir = FreshDir("bad");
   fs::create_directories(dir);

@@ -113,9 +113,11 @@ TEST_F(RenderCommand, GivesTheSameBytesEveryTime) {
 }
 
 TEST_F(RenderCommand, EveryViewRenders) {
+  // the link shapes, not the skin: the views are under test here, and each skin costs seconds
+  // under the sanitizers
   for (const char* view : {"approach", "iso", "front", "side", "top"}) {
     const CliRun run = Graspsim("render " + Scene("cylinder") + " -o " + Path("t.png") +
-                             " --size 64x48 --supersample 1 --view " + view);
+                             " --size 64x48 --supersample 1 --hand links --view " + view);
     EXPECT_EQ(run.code, 0) << view << ": " << run.output;
   }
 }
