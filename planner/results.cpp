@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -338,8 +340,8 @@ json ShakeJson(const ShakeOutcome& k) {
                {"squeeze_n", k.squeeze_n}};
 }
 
-// the file's head indented, each grasp compact on a line of its own: a third of the size of an
-// indented grasp, still one grasp per line to read or grep
+// the file's head indented, each grasp compact on a line of its own: still one grasp per line to
+// read or grep
 std::string LayOut(json doc) {
   const std::string kPlace = "\x01grasps\x01";
   json list = std::move(doc["grasps"]);
@@ -357,12 +359,234 @@ std::string LayOut(json doc) {
   return text;
 }
 
+// ---- the two versions of the file -------------------------------------------------------------
+// GraspsJson builds each grasp as a version-1 record (named fields, contacts as objects); Compact
+// turns a document of such records into version 2, Expand turns version 2 back into version-1
+// records. So one reader reads both versions, and whatever is rewritten is written as version 2.
+
+constexpr const char* kFormat1 = "graspsim grasps 1";
+constexpr const char* kFormat2 = "graspsim grasps 2";
+constexpr double kPerUnit = 1 / kRecordResolution;  // 1e7, exact
+const std::vector<std::string> kContactColumns = {"link", "px", "py", "pz", "nx", "ny", "nz"};
+const std::vector<std::string> kHandPoseColumns = {"px", "py", "pz", "qw", "qx", "qy", "qz"};
+const std::vector<std::string> kNaturalColumns = {"score",      "palm",    "wrap",
+                                                  "opposition", "comfort", "closure"};
+// a grasp's fields that are the run's (the same in every grasp of a plan): written once, in the
+// head's grasp_defaults, when every grasp has the same value
+constexpr const char* kDefaultKeys[] = {"grip", "mu", "edges", "torque_scale", "torque_origin"};
+// a grasp's fields that are left out when null
+constexpr const char* kOmittedWhenNull[] = {"rejection", "volume", "natural", "task", "shake"};
+constexpr const char* kLayoutNote =
+    "one grasp a line; a key absent from a grasp takes its value from grasp_defaults, else null; "
+    "contacts are rows of contact_columns (link: index into links), hand_pose a row of "
+    "hand_pose_columns, natural a row of natural_columns; the numbers of contacts, hand_pose and "
+    "joint_angles_rad are integers in units of record_unit (m, rad; unitless for normals)";
+
+// 1 or 2 from "format" (1 for files written before it existed); InputError for another format
+int FormatVersion(const Reader& r, const json& doc) {
+  if (!doc.is_object()) r.Fail("document", "an object", doc);
+  const auto it = doc.find("format");
+  if (it == doc.end() || *it == kFormat1) return 1;
+  if (*it == kFormat2) return 2;
+  r.Fail("format", std::string("\"") + kFormat1 + "\" or \"" + kFormat2 + "\"", *it);
+}
+
+// x (m, rad, unitless) as an integer count of kRecordResolution; null when it has none
+json Units(double x) {
+  const double k = std::round(x * kPerUnit);
+  if (!(std::abs(k) <= 9e15)) return json();  // NaN, infinite or beyond 2^53: the reader refuses it
+  return static_cast<std::int64_t>(k);
+}
+
+double FromUnits(const Reader& r, const json& v, const std::string& where, const std::string& what) {
+  const bool in_range = (v.is_number_unsigned() && v.get<std::uint64_t>() <= 9000000000000000ULL) ||
+                        (v.is_number_integer() && !v.is_number_unsigned() &&
+                         std::llabs(v.get<std::int64_t>()) <= 9000000000000000LL);
+  if (!in_range) r.Fail(where, "an integer (" + what + " in units of record_unit 1e-7)", v);
+  return static_cast<double>(v.get<std::int64_t>()) / kPerUnit;
+}
+
+json UnitsOf(const Reader& r, const json& numbers, const std::string& where, std::size_t size) {
+  if (!numbers.is_array() || (size && numbers.size() != size))
+    r.Fail(where, size ? "an array of " + std::to_string(size) + " numbers" : "an array of numbers",
+           numbers);
+  json out = json::array();
+  for (std::size_t k = 0; k < numbers.size(); ++k)
+    out.push_back(Units(r.Number(numbers[k], where + "[" + std::to_string(k) + "]")));
+  return out;
+}
+
+// one hand's pose, joints, contacts and naturalness of a version-1 record, in version 2
+void CompactHand(const Reader& r, json& h, const std::string& at, const std::vector<std::string>& links) {
+  json& contacts = h["contacts"];
+  if (!contacts.is_array()) r.Fail(at + ".contacts", "an array", contacts);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const std::string ck = at + ".contacts[" + std::to_string(k) + "]";
+    const json& c = contacts[k];
+    const std::string link = r.String(r.Field(c, ck, "link"), ck + ".link");
+    json row = UnitsOf(r, r.Field(c, ck, "position"), ck + ".position", 3);
+    for (json& n : UnitsOf(r, r.Field(c, ck, "normal"), ck + ".normal", 3)) row.push_back(n);
+    row.insert(row.begin(), std::lower_bound(links.begin(), links.end(), link) - links.begin());
+    contacts[k] = std::move(row);
+  }
+  const json& pose = r.Field(h, at, "hand_pose");
+  json row = UnitsOf(r, r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position", 3);
+  for (json& q : UnitsOf(r, r.Field(pose, at + ".hand_pose", "quaternion_wxyz"),
+                         at + ".hand_pose.quaternion_wxyz", 4))
+    row.push_back(q);
+  h["hand_pose"] = std::move(row);
+  h["joint_angles_rad"] = UnitsOf(r, r.Field(h, at, "joint_angles_rad"), at + ".joint_angles_rad", 0);
+  if (h.contains("natural") && h["natural"].is_object()) {
+    json natural = json::array();
+    for (const std::string& key : kNaturalColumns)
+      natural.push_back(r.Field(h["natural"], at + ".natural", key.c_str()));
+    h["natural"] = std::move(natural);
+  }
+  for (const char* key : kOmittedWhenNull)
+    if (h.contains(key) && h[key].is_null()) h.erase(key);
+}
+
+// a document of version-1 records as version 2: contacts as rows, the run's values in the head
+void Compact(const Reader& r, json& doc) {
+  json& list = doc["grasps"];
+  if (!list.is_array()) r.Fail("grasps", "an array", list);
+  // the link names of every contact, sorted: the "links" table the rows index into
+  std::vector<std::string> links;
+  const auto collect = [&](const json& h, const std::string& at) {
+    const json& contacts = r.Field(h, at, "contacts");
+    if (!contacts.is_array()) r.Fail(at + ".contacts", "an array", contacts);
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const std::string ck = at + ".contacts[" + std::to_string(k) + "]";
+      links.push_back(r.String(r.Field(contacts[k], ck, "link"), ck + ".link"));
+    }
+  };
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "grasps[" + std::to_string(i) + "]";
+    collect(list[i], at);
+    if (list[i].contains("hands") && list[i]["hands"].is_array())
+      for (std::size_t k = 0; k < list[i]["hands"].size(); ++k)
+        collect(list[i]["hands"][k], at + ".hands[" + std::to_string(k) + "]");
+  }
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  json defaults = json::object();
+  for (const char* key : kDefaultKeys) {
+    const bool shared = !list.empty() && std::all_of(list.begin(), list.end(), [&](const json& g) {
+      return g.contains(key) && g[key] == list[0][key];
+    });
+    if (shared) defaults[key] = list[0][key];
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "grasps[" + std::to_string(i) + "]";
+    json& g = list[i];
+    CompactHand(r, g, at, links);
+    g.erase("rank");  // the position in the list
+    for (const auto& [key, value] : defaults.items()) g.erase(key);
+    if (g.contains("hands") && g["hands"].is_array())
+      for (std::size_t k = 0; k < g["hands"].size(); ++k)
+        CompactHand(r, g["hands"][k], at + ".hands[" + std::to_string(k) + "]", links);
+  }
+  doc["format"] = kFormat2;
+  doc["layout"] = kLayoutNote;
+  doc["record_unit"] = kRecordResolution;
+  doc["links"] = links;
+  doc["contact_columns"] = kContactColumns;
+  doc["hand_pose_columns"] = kHandPoseColumns;
+  doc["natural_columns"] = kNaturalColumns;
+  doc["grasp_defaults"] = std::move(defaults);
+}
+
+// the head's "name" as the array `expected` or InputError: the columns are fixed by version 2
+void ExpectColumns(const Reader& r, const json& doc, const char* name,
+                   const std::vector<std::string>& expected) {
+  const json& v = r.Field(doc, "document", name);
+  if (v != json(expected)) r.Fail(name, json(expected).dump(), v);
+}
+
+// one hand of a version-2 grasp as a version-1 record
+void ExpandHand(const Reader& r, json& h, const std::string& at, const json& links) {
+  r.Field(h, at, "contacts");
+  json& list = h["contacts"];
+  if (!list.is_array()) r.Fail(at + ".contacts", "an array of rows", list);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string ck = at + ".contacts[" + std::to_string(k) + "]";
+    const json& row = list[k];
+    if (!row.is_array() || row.size() != kContactColumns.size())
+      r.Fail(ck, "a row of 7 numbers [link, px, py, pz, nx, ny, nz] (contact_columns)", row);
+    const json& link = row[0];
+    if (!link.is_number_integer() || link.get<std::int64_t>() < 0 ||
+        link.get<std::int64_t>() >= static_cast<std::int64_t>(links.size()))
+      r.Fail(ck + "[0]", "a link index from 0 to " + std::to_string(links.size() - 1) + " (into links)",
+             link);
+    std::array<double, 6> v;
+    for (std::size_t c = 0; c < 6; ++c)
+      v[c] = FromUnits(r, row[c + 1], ck + "[" + std::to_string(c + 1) + "]", kContactColumns[c + 1]);
+    list[k] = {{"link", links[link.get<std::size_t>()]},
+               {"position", {v[0], v[1], v[2]}},
+               {"normal", {v[3], v[4], v[5]}}};
+  }
+  const json& pose = r.Field(h, at, "hand_pose");
+  if (!pose.is_array() || pose.size() != kHandPoseColumns.size())
+    r.Fail(at + ".hand_pose", "a row of 7 numbers [px, py, pz, qw, qx, qy, qz] (hand_pose_columns)",
+           pose);
+  std::array<double, 7> p;
+  for (std::size_t c = 0; c < 7; ++c)
+    p[c] = FromUnits(r, pose[c], at + ".hand_pose[" + std::to_string(c) + "]", kHandPoseColumns[c]);
+  h["hand_pose"] = {{"position", {p[0], p[1], p[2]}}, {"quaternion_wxyz", {p[3], p[4], p[5], p[6]}}};
+  r.Field(h, at, "joint_angles_rad");
+  json& angles = h["joint_angles_rad"];
+  if (!angles.is_array()) r.Fail(at + ".joint_angles_rad", "an array of numbers", angles);
+  for (std::size_t k = 0; k < angles.size(); ++k)
+    angles[k] = FromUnits(r, angles[k], at + ".joint_angles_rad[" + std::to_string(k) + "]", "angle");
+  if (h.contains("natural") && !h["natural"].is_null()) {
+    const json& row = h["natural"];
+    if (!row.is_array() || row.size() != kNaturalColumns.size())
+      r.Fail(at + ".natural", "a row of 6 numbers or nulls (natural_columns)", row);
+    json natural = json::object();
+    for (std::size_t c = 0; c < kNaturalColumns.size(); ++c) natural[kNaturalColumns[c]] = row[c];
+    h["natural"] = std::move(natural);
+  }
+}
+
+// a version-2 document with version-1 records: what the reader of version 1 reads
+void Expand(const Reader& r, json& doc) {
+  const json& links = r.Field(doc, "document", "links");
+  if (!links.is_array() || !std::all_of(links.begin(), links.end(),
+                                        [](const json& l) { return l.is_string(); }))
+    r.Fail("links", "an array of link names", links);
+  ExpectColumns(r, doc, "contact_columns", kContactColumns);
+  ExpectColumns(r, doc, "hand_pose_columns", kHandPoseColumns);
+  ExpectColumns(r, doc, "natural_columns", kNaturalColumns);
+  const json& unit = r.Field(doc, "document", "record_unit");
+  if (unit != json(kRecordResolution)) r.Fail("record_unit", "1e-07", unit);
+  const json& defaults = r.Field(doc, "document", "grasp_defaults");
+  if (!defaults.is_object()) r.Fail("grasp_defaults", "an object", defaults);
+  json& list = doc["grasps"];
+  if (!list.is_array()) r.Fail("grasps", "an array", list);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "grasps[" + std::to_string(i) + "]";
+    json& g = list[i];
+    if (!g.is_object()) r.Fail(at, "an object", g);
+    ExpandHand(r, g, at, links);
+    for (const auto& [key, value] : defaults.items())
+      if (!g.contains(key)) g[key] = value;
+    for (const char* key : kOmittedWhenNull)
+      if (!g.contains(key)) g[key] = nullptr;
+    if (g.contains("hands") && g["hands"].is_array())
+      for (std::size_t k = 0; k < g["hands"].size(); ++k) {
+        const std::string hk = at + ".hands[" + std::to_string(k) + "]";
+        if (!g["hands"][k].is_object()) r.Fail(hk, "an object", g["hands"][k]);
+        ExpandHand(r, g["hands"][k], hk, links);
+      }
+  }
+}
+
 }  // namespace
 
 std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
                        const std::vector<GraspResult>& grasps) {
   json doc;
-  doc["format"] = "graspsim grasps 1";
+  doc["format"] = kFormat1;  // Compact makes it version 2
   doc["scene"] = info.scene;
   doc["hand"] = info.hand;
   doc["dof_names"] = info.dof_names;
@@ -419,10 +643,8 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
         {"second_candidates", t.second_candidates}};
   }
   json list = json::array();
-  int rank = 0;
   for (const GraspResult& g : grasps) {
     json j;
-    j["rank"] = ++rank;
     j["id"] = g.id;
     j["sample_seed"] = g.sample_seed;
     j["grip"] = g.grip;
@@ -455,26 +677,31 @@ std::string GraspsJson(const RunInfo& info, const PlanSummary& summary,
     list.push_back(std::move(j));
   }
   doc["grasps"] = std::move(list);
+  Compact(Reader{"grasps.json"}, doc);
   return LayOut(std::move(doc));
 }
 
 std::string WithShakeOutcomes(const std::string& text, const std::string& path,
                               const std::vector<std::pair<int, ShakeOutcome>>& outcomes) {
   json doc = ParseDocument(text, path);
+  const Reader r{path};
+  const int version = FormatVersion(r, doc);
   json& list = doc["grasps"];
   if (!list.is_array()) throw InputError(path + ": grasps: expected an array of grasps");
+  if (version == 2) Expand(r, doc);
   for (const auto& [i, outcome] : outcomes) {
     if (i < 0 || i >= static_cast<int>(list.size()))
       throw InputError(path + ": grasps[" + std::to_string(i) + "] does not exist");
     list[i]["shake"] = ShakeJson(outcome);
   }
+  Compact(r, doc);  // a version-1 file is rewritten as version 2
   return LayOut(std::move(doc));
 }
 
 double RoundForRecord(double x) {
-  constexpr double kPerUnit = 1 / kRecordResolution;  // 1e7, exact
   // k / 1e7 is the double nearest to the decimal k * 1e-7: its shortest form has <= 7 decimals
-  return std::round(x * kPerUnit) / kPerUnit;
+  // + 0.0 turns -0 into 0: grasps.json writes both as the integer 0
+  return std::round(x * kPerUnit) / kPerUnit + 0.0;
 }
 
 void RoundForRecord(GraspResult& g) {
@@ -598,8 +825,9 @@ HandState ReadHandState(const Reader& r, const json& j, const std::string& at) {
 
 std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
                                          const std::string& name_for_messages) {
-  const json doc = ParseDocument(json_text, name_for_messages);
+  json doc = ParseDocument(json_text, name_for_messages);
   const Reader r{name_for_messages};
+  if (FormatVersion(r, doc) == 2) Expand(r, doc);
   const json& list = r.Field(doc, "document", "grasps");
   if (!list.is_array()) r.Fail("grasps", "an array", list);
   std::vector<GraspResult> out;
@@ -822,7 +1050,7 @@ void ReadSummary(const Reader& r, const json& j, PlanSummary& s) {
 PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& name_for_messages) {
   const json doc = ParseDocument(json_text, name_for_messages);
   const Reader r{name_for_messages};
-  if (!doc.is_object()) r.Fail("document", "an object", doc);
+  FormatVersion(r, doc);  // the head is the same in both versions
   PlanFileInfo info;
   if (doc.contains("scene") && !doc["scene"].is_null()) info.scene = r.String(doc["scene"], "scene");
   if (doc.contains("part_pose")) {

@@ -1,5 +1,6 @@
 // graspsim quality CONTACTS.json: re-scores one grasp (contacts + quality parameters, read by
-// planner::ParseQualityInput) from a file or standard input and prints its epsilon, volume and
+// planner::ParseQualityInput, or with --grasp K the K-th grasp of a grasps.json, read by
+// planner::ParseGraspsJson) from a file or standard input and prints its epsilon, volume and
 // force closure as JSON.
 
 #include <CLI/CLI.hpp>
@@ -26,15 +27,30 @@ void AddQualityCommand(CLI::App& app) {
       "force_closure and reason as JSON");
   auto path = std::make_shared<std::string>();
   auto reference = std::make_shared<bool>(false);
+  auto grasp = std::make_shared<int>(0);
   cmd->add_option("contacts", *path,
                   "JSON file {\"contacts\": [{\"position\": [x,y,z], \"normal\": [nx,ny,nz]}, "
                   "...], \"mu\", \"edges\", \"torque_origin\", \"torque_scale\"}, or -")
       ->required();
   cmd->add_flag("--reference", *reference,
                 "use the straightforward full-hull evaluation (for checking; slower)");
-  cmd->callback([path, reference] {
+  cmd->add_option("--grasp", *grasp,
+                  "the file is a grasps.json (either version): score its K-th grasp (1 = best)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([path, reference, grasp] {
     const std::string file = *path == "-" ? "<stdin>" : *path;
-    planner::QualityInput input = planner::ParseQualityInput(sim::ReadWholeFile(*path), file);
+    const std::string text = sim::ReadWholeFile(*path);
+    planner::QualityInput input;
+    if (*grasp > 0) {
+      std::vector<planner::GraspResult> grasps = planner::ParseGraspsJson(text, file);
+      if (*grasp > static_cast<int>(grasps.size()))
+        throw InputError(file + ": --grasp " + std::to_string(*grasp) + ": expected 1 to " +
+                         std::to_string(grasps.size()) + " (the grasps in the file)");
+      input = {std::move(grasps[*grasp - 1].contacts), grasps[*grasp - 1].quality};
+      planner::ValidateQualityParams(input.params);
+    } else {
+      input = planner::ParseQualityInput(text, file);
+    }
     input.params.need_volume = true;
     input.params.exact_nonclosure_epsilon = true;
     const planner::GraspQuality q =

@@ -30,7 +30,37 @@ def cli_plan(cylinder_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("cli_plan")
     run_cli("plan", cylinder_path, "-o", out, "--grasps", GRASPS, "--seed", 3, "--threads", 2,
             "--quiet", "--no-png")
-    return json.loads((out / "grasps.json").read_text())
+    doc = json.loads((out / "grasps.json").read_text())
+    assert doc["format"] == "graspsim grasps 2"
+    return {**doc, "grasps": named_fields(doc)}
+
+
+def named_fields(doc):
+    """The grasps of a grasps.json as dicts of named fields, as version 1 wrote them (README)."""
+    if doc.get("format") != "graspsim grasps 2":
+        return doc["grasps"]
+    per_unit = round(1 / doc["record_unit"])  # the integers count units of 1e-7 (m, rad)
+    links = doc["links"]
+
+    def hand(g):
+        g["contacts"] = [{"link": links[row[0]], "position": [k / per_unit for k in row[1:4]],
+                          "normal": [k / per_unit for k in row[4:7]]} for row in g["contacts"]]
+        pose = [k / per_unit for k in g["hand_pose"]]
+        g["hand_pose"] = {"position": pose[:3], "quaternion_wxyz": pose[3:]}
+        g["joint_angles_rad"] = [k / per_unit for k in g["joint_angles_rad"]]
+        if g.get("natural") is not None:
+            g["natural"] = dict(zip(doc["natural_columns"], g["natural"]))
+        return g
+
+    grasps = []
+    for row in doc["grasps"]:
+        g = hand({**doc["grasp_defaults"], **row})
+        for key in ("rejection", "volume", "natural", "task", "shake"):
+            g.setdefault(key, None)
+        if "hands" in g:
+            g["hands"] = [hand(h) for h in g["hands"]]
+        grasps.append(g)
+    return grasps
 
 
 def by_id(result):
@@ -71,8 +101,9 @@ def test_write_gives_the_cli_file_apart_from_the_thread_count(planned, cli_plan,
     written = planned.write(str(tmp_path), pictures=False)
     assert written[0] == str(tmp_path / "grasps.json")
     doc = json.loads((tmp_path / "grasps.json").read_text())
-    for key in ("grasps", "summary", "approach", "part_pose"):
+    for key in ("summary", "approach", "part_pose", "links", "grasp_defaults"):
         assert doc[key] == cli_plan[key], key
+    assert named_fields(doc) == cli_plan["grasps"]
     assert not list(tmp_path.glob("*.png"))
 
 

@@ -119,6 +119,48 @@ TEST_F(QualityCommand, AcceptsAWholeGraspRecordWithExtraKeys) {
   EXPECT_NEAR(json::parse(run.out)["epsilon"].get<double>(), 0.5 / 3.0, 1e-12);
 }
 
+// The cube grasp as the one grasp of a version-2 grasps.json (written by hand: contacts as rows
+// of integers in units of 1e-7, the quality parameters in the head's grasp_defaults).
+json CubeGraspsJson(double mu) {
+  const json grasp = CubeGrasp(mu);
+  json rows = json::array();
+  for (const json& c : grasp["contacts"]) {
+    json row = {0};
+    for (const char* key : {"position", "normal"})
+      for (const json& v : c[key]) row.push_back(std::llround(v.get<double>() * 1e7));
+    rows.push_back(row);
+  }
+  json defaults = grasp;
+  defaults.erase("contacts");
+  defaults["grip"] = "Spherical Grip";
+  return {{"format", "graspsim grasps 2"},
+          {"record_unit", 1e-7},
+          {"links", {"palm"}},
+          {"contact_columns", {"link", "px", "py", "pz", "nx", "ny", "nz"}},
+          {"hand_pose_columns", {"px", "py", "pz", "qw", "qx", "qy", "qz"}},
+          {"natural_columns", {"score", "palm", "wrap", "opposition", "comfort", "closure"}},
+          {"grasp_defaults", defaults},
+          {"grasps",
+           {{{"id", 0},
+             {"sample_seed", 1},
+             {"roll_rad", 0.0},
+             {"hand_pose", {0, 0, 0, 10000000, 0, 0, 0}},
+             {"joint_angles_rad", json::array()},
+             {"contacts", rows},
+             {"epsilon", 0.1},
+             {"force_closure", true}}}}};
+}
+
+TEST_F(QualityCommand, ScoresTheKthGraspOfAGraspsJsonOfEitherVersion) {
+  const std::string file = Write("grasps.json", CubeGraspsJson(0.5).dump());
+  const Ran run = Quality(Quoted(file) + " --grasp 1");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NEAR(json::parse(run.out)["epsilon"].get<double>(), 0.5 / 3.0, 1e-12);
+  const Ran beyond = Quality(Quoted(file) + " --grasp 2");
+  EXPECT_EQ(beyond.exit_code, 2) << beyond.out;
+  EXPECT_THAT(beyond.out, HasSubstr(file + ": --grasp 2: expected 1 to 1 (the grasps in the file)"));
+}
+
 TEST_F(QualityCommand, ReportsAGraspThatIsNotForceClosureWithItsReason) {
   json grasp = CubeGrasp(0.5);
   grasp["contacts"] = json::array({grasp["contacts"][0], grasp["contacts"][1]});  // antipodal

@@ -50,12 +50,13 @@ GraspResult SomeGrasp(int id) {
   g.quality.torque_origin = Vector3d(0.001, 0.002, -0.003);
   g.quality.torque_scale = 0.043;
   g.quality.need_volume = true;
+  g.approach_distance = 0.0123;
+  RoundForRecord(g);  // as the planner records a sample, before it is scored
   const GraspQuality q = EvaluateGrasp(g.contacts, g.quality);
   g.epsilon = q.epsilon;
   g.volume = q.volume;
   g.volume_computed = true;
   g.force_closure = q.force_closure;
-  g.approach_distance = 0.0123;
   return g;
 }
 
@@ -179,18 +180,209 @@ TEST(GraspsJson, ReScoringAGraspFromTheFileGivesTheSameEpsilon) {
 
 TEST(ParseGraspsJson, NamesTheBadElement) {
   GraspResult g = SomeGrasp(0);
+  RoundForRecord(g);
   nlohmann::json doc = nlohmann::json::parse(GraspsJson(SomeRun(), Summarize({g}), {g}));
-  doc["grasps"][0]["contacts"][2]["normal"] = {0, 0};
+  doc["grasps"][0]["hand_pose"] = {0, 0};
   try {
     ParseGraspsJson(doc.dump(), "out/grasps.json");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "out/grasps.json: grasps[0].contacts[2].normal: expected an array of 3 numbers "
-              "(was [0,0])");
+              "out/grasps.json: grasps[0].hand_pose: expected a row of 7 numbers [px, py, pz, qw, "
+              "qx, qy, qz] (hand_pose_columns) (was [0,0])");
   }
   EXPECT_THROW(ParseGraspsJson("{not json", "x.json"), InputError);
   EXPECT_THROW(ParseGraspsJson("{}", "x.json"), InputError);
+}
+
+// two grasps of a run as the planner records them (on the 1e-7 grid), one rejected, one shaken
+std::vector<GraspResult> RecordedGrasps() {
+  std::vector<GraspResult> grasps = {SomeGrasp(0), SomeGrasp(1)};
+  grasps[0].natural = Naturalness{0.7, 0.9, std::nullopt, 0.6, 1.0 / 3.0, 0.8};
+  grasps[0].task = TaskQuality{0.25, 4, std::nullopt};
+  grasps[0].group = 1;
+  grasps[0].group_size = 1;
+  grasps[0].palm_gap = 0.0015;
+  grasps[1].rejection = "collides with obstacle wall at path pose 7";
+  grasps[1].contacts.pop_back();
+  grasps[1].contacts[0].n_W = Vector3d(-0.0, 0.6, -0.8);  // a negative zero reads back as 0
+  ShakeOutcome held;
+  held.passed = true;
+  held.verdict = "held (largest slip 1.2 mm, 0.8 deg)";
+  grasps[0].shake = held;
+  for (GraspResult& g : grasps) RoundForRecord(g);
+  return grasps;
+}
+
+TEST(GraspsJson, WritesVersionTwoWithContactRowsAndTheRunsValuesOnceInTheHead) {
+  const std::vector<GraspResult> grasps = RecordedGrasps();
+  const nlohmann::json doc = nlohmann::json::parse(GraspsJson(SomeRun(), Summarize(grasps), grasps));
+  EXPECT_EQ(doc["format"], "graspsim grasps 2");
+  EXPECT_EQ(doc["contact_columns"],
+            nlohmann::json({"link", "px", "py", "pz", "nx", "ny", "nz"}));
+  EXPECT_EQ(doc["record_unit"].get<double>(), kRecordResolution);
+  // the links the contacts name, sorted; each contact a row indexing into them
+  EXPECT_EQ(doc["links"], nlohmann::json({"index_distal", "little_distal", "middle_distal", "palm",
+                                          "ring_distal", "thumb_distal"}));
+  const nlohmann::json& row = doc["grasps"][0]["contacts"][0];
+  ASSERT_EQ(row.size(), 7u);
+  EXPECT_EQ(doc["links"][row[0].get<int>()], grasps[0].contacts[0].link);
+  EXPECT_EQ(row[1].get<std::int64_t>(), std::llround(grasps[0].contacts[0].p_W.x() * 1e7));
+  EXPECT_EQ(row[4].get<std::int64_t>(), -10000000);  // the normal -x, unitless
+  // mu, edges, torque scale and origin and the grip are the run's: in the head, not in a grasp
+  EXPECT_EQ(doc["grasp_defaults"]["mu"].get<double>(), 0.45);
+  EXPECT_EQ(doc["grasp_defaults"]["edges"].get<int>(), 7);
+  EXPECT_EQ(doc["grasp_defaults"]["grip"], "Spherical Grip");
+  for (const char* key : {"mu", "edges", "torque_scale", "torque_origin", "grip", "rank"})
+    EXPECT_FALSE(doc["grasps"][0].contains(key)) << key;
+  // nulls are left out: the usable grasp has no rejection, the rejected one no natural or shake
+  EXPECT_FALSE(doc["grasps"][0].contains("rejection"));
+  EXPECT_FALSE(doc["grasps"][1].contains("natural"));
+  EXPECT_FALSE(doc["grasps"][1].contains("shake"));
+  EXPECT_EQ(doc["grasps"][0]["natural"].size(), doc["natural_columns"].size());
+}
+
+TEST(GraspsJson, WritesWhatItReadsBackWithTheSameBytes) {
+  const std::vector<GraspResult> grasps = RecordedGrasps();
+  const std::string text = GraspsJson(SomeRun(), Summarize(grasps), grasps);
+  const std::vector<GraspResult> back = ParseGraspsJson(text, "grasps.json");
+  EXPECT_EQ(GraspsJson(SomeRun(), Summarize(back), back), text);
+  EXPECT_EQ(WithShakeOutcomes(text, "grasps.json", {}), text);
+  EXPECT_EQ(back[1].contacts[0].n_W, Vector3d(0, 0.6, -0.8));
+}
+
+TEST(GraspsJson, KeepsAGraspsOwnQualityParametersWhenTheyDifferFromTheOthers) {
+  std::vector<GraspResult> grasps = RecordedGrasps();
+  grasps[1].quality.mu = 0.3;
+  const std::string text = GraspsJson(SomeRun(), Summarize(grasps), grasps);
+  const nlohmann::json doc = nlohmann::json::parse(text);
+  EXPECT_FALSE(doc["grasp_defaults"].contains("mu"));
+  EXPECT_TRUE(doc["grasp_defaults"].contains("edges"));
+  const std::vector<GraspResult> back = ParseGraspsJson(text, "grasps.json");
+  EXPECT_EQ(back[0].quality.mu, 0.45);
+  EXPECT_EQ(back[1].quality.mu, 0.3);
+  EXPECT_EQ(back[1].quality.edges, 7);
+}
+
+// A version-1 file as graspsim wrote it before version 2 (one grasp, cut down by hand: two
+// contacts, three joints).
+const char* const kVersionOne = R"({
+  "dof_names": ["a", "b", "c"],
+  "format": "graspsim grasps 1",
+  "hand": "human",
+  "scene": "scenes/cylinder.yaml",
+  "summary": {"samples": 4, "force_closure": 1, "usable": 1, "rejections": {"no contact": 3}},
+  "grasps": [
+    {"approach_distance":0.0815176,"contacts":[{"link":"thumb_proximal","normal":[-0.9992291,-0.0392593,-0.0],"position":[0.034973,0.0013741,0.1186084]},{"link":"index_proximal","normal":[-0.009819,0.4999731,-0.8659852],"position":[9.85e-05,-0.0339981,0.1507321]}],"edges":8,"epsilon":0.04751463697771553,"force_closure":true,"grip":"Spherical Grip","group":1,"group_size":13,"hand_pose":{"position":[0.0111186,0.0353807,0.1822181],"quaternion_wxyz":[-0.1454897,0.9438607,-0.2931182,0.0451822]},"id":198,"joint_angles_rad":[0.6551096,0.0,-1.0471976],"mu":0.5,"natural":{"closure":0.5634434339764474,"comfort":0.693347807623415,"opposition":0.8038158632936881,"palm":0.9300496868362144,"score":0.7711091026738113,"wrap":null},"palm_gap":0.002909354071129213,"rank":1,"rejection":null,"roll_rad":5.314608155611844,"sample_seed":13478619391420535884,"shake":null,"task":{"gravity_load":0.20602329056079194,"worst_pose":0,"wrench_scale":null},"torque_origin":[1.2812691538908624e-19,-4.586632815350918e-19,0.07600000268530527],"torque_scale":0.08210286198148967,"volume":null}
+  ]
+}
+)";
+
+TEST(ParseGraspsJson, ReadsAVersionOneFileAsTheSameGraspsAsItsVersionTwoRewrite) {
+  const std::vector<GraspResult> one = ParseGraspsJson(kVersionOne, "old/grasps.json");
+  const std::string rewritten = WithShakeOutcomes(kVersionOne, "old/grasps.json", {});
+  EXPECT_EQ(nlohmann::json::parse(rewritten)["format"], "graspsim grasps 2");
+  const std::vector<GraspResult> two = ParseGraspsJson(rewritten, "old/grasps.json");
+  ASSERT_EQ(one.size(), 1u);
+  ASSERT_EQ(two.size(), 1u);
+  const GraspResult& a = one[0];
+  const GraspResult& b = two[0];
+  EXPECT_EQ(a.id, 198);
+  EXPECT_EQ(a.sample_seed, 13478619391420535884ULL);
+  EXPECT_EQ(b.sample_seed, a.sample_seed);
+  EXPECT_EQ(b.grip, a.grip);
+  EXPECT_EQ(b.roll, a.roll);
+  EXPECT_EQ(b.p_WH, a.p_WH);
+  EXPECT_EQ(b.q_WH.coeffs(), a.q_WH.coeffs());
+  EXPECT_EQ(b.joints, a.joints);
+  ASSERT_EQ(a.contacts.size(), 2u);
+  ASSERT_EQ(b.contacts.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(b.contacts[k].link, a.contacts[k].link);
+    EXPECT_EQ(b.contacts[k].p_W, a.contacts[k].p_W);
+    EXPECT_EQ(b.contacts[k].n_W, a.contacts[k].n_W);
+  }
+  EXPECT_EQ(a.contacts[1].p_W.x(), 9.85e-05);
+  EXPECT_EQ(b.quality.mu, 0.5);
+  EXPECT_EQ(b.quality.edges, 8);
+  EXPECT_EQ(b.quality.torque_scale, a.quality.torque_scale);
+  EXPECT_EQ(b.quality.torque_origin, a.quality.torque_origin);
+  EXPECT_EQ(b.epsilon, a.epsilon);
+  EXPECT_EQ(b.volume_computed, false);
+  EXPECT_EQ(b.force_closure, a.force_closure);
+  EXPECT_TRUE(b.usable());
+  EXPECT_EQ(b.approach_distance, a.approach_distance);
+  EXPECT_EQ(b.palm_gap, a.palm_gap);
+  EXPECT_EQ(b.group_size, 13);
+  ASSERT_TRUE(a.natural && b.natural);
+  EXPECT_EQ(b.natural->score, a.natural->score);
+  EXPECT_EQ(b.natural->palm, a.natural->palm);
+  EXPECT_FALSE(b.natural->wrap);
+  EXPECT_EQ(b.natural->closure, a.natural->closure);
+  ASSERT_TRUE(b.task);
+  EXPECT_EQ(b.task->gravity_load, a.task->gravity_load);
+  EXPECT_FALSE(b.shake);
+  // the head reads the same from both
+  EXPECT_EQ(ParsePlanFileInfo(rewritten, "x").summary.rejections,
+            ParsePlanFileInfo(kVersionOne, "x").summary.rejections);
+}
+
+TEST(ParseGraspsJson, NamesTheGraspTheContactAndWhatAMalformedRowShouldBe) {
+  const std::vector<GraspResult> grasps = RecordedGrasps();
+  const nlohmann::json good =
+      nlohmann::json::parse(GraspsJson(SomeRun(), Summarize(grasps), grasps));
+  ASSERT_EQ(good["links"].size(), 6u);
+  struct Case {
+    const char* row;  // replaces grasps[1].contacts[2]
+    std::string message;
+  };
+  const std::string at = "out/grasps.json: grasps[1].contacts[2]";
+  const Case cases[] = {
+      {"[1, 2, 3]",
+       at + ": expected a row of 7 numbers [link, px, py, pz, nx, ny, nz] (contact_columns) (was "
+            "[1,2,3])"},
+      {"[6, 0, 0, 0, 0, 0, 10000000]",
+       at + "[0]: expected a link index from 0 to 5 (into links) (was 6)"},
+      {"[-1, 0, 0, 0, 0, 0, 10000000]",
+       at + "[0]: expected a link index from 0 to 5 (into links) (was -1)"},
+      {"[0, \"x\", 0, 0, 0, 0, 10000000]",
+       at + "[1]: expected an integer (px in units of record_unit 1e-7) (was \"x\")"},
+      {"[0, 0, 0.5, 0, 0, 0, 10000000]",
+       at + "[2]: expected an integer (py in units of record_unit 1e-7) (was 0.5)"},
+      // a NaN: nlohmann writes it as null
+      {"[0, 0, 0, null, 0, 0, 10000000]",
+       at + "[3]: expected an integer (pz in units of record_unit 1e-7) (was null)"},
+      {"[0, 0, 0, 0, 0, 0, 1e300]",
+       at + "[6]: expected an integer (nz in units of record_unit 1e-7) (was 1e+300)"},
+      {"{\"link\": \"palm\"}",
+       at + ": expected a row of 7 numbers [link, px, py, pz, nx, ny, nz] (contact_columns) (was "
+            "{\"link\":\"palm\"})"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.row);
+    nlohmann::json doc = good;
+    doc["grasps"][1]["contacts"][2] = nlohmann::json::parse(c.row);
+    try {
+      ParseGraspsJson(doc.dump(), "out/grasps.json");
+      ADD_FAILURE() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), c.message);
+    }
+  }
+  // a normal that is not unit after decoding is named as in version 1
+  nlohmann::json doc = good;
+  doc["grasps"][1]["contacts"][2] = {0, 0, 0, 0, 0, 0, 1};
+  EXPECT_THROW(ParseGraspsJson(doc.dump(), "out/grasps.json"), InputError);
+  doc = good;
+  doc["format"] = "graspsim grasps 3";
+  try {
+    ParseGraspsJson(doc.dump(), "new/grasps.json");
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "new/grasps.json: format: expected \"graspsim grasps 1\" or \"graspsim grasps 2\" "
+              "(was \"graspsim grasps 3\")");
+  }
 }
 
 TEST(RankGrasps, RanksByNaturalOrTaskWithEpsilonBreakingTies) {
