@@ -398,7 +398,8 @@ json Units(double x) {
   return static_cast<std::int64_t>(k);
 }
 
-double FromUnits(const Reader& r, const json& v, const std::string& where, const std::string& what) {
+double FromUnits(const Reader& r, const json& v, const std::string& where,
+                 const std::string& what) {
   const bool in_range = (v.is_number_unsigned() && v.get<std::uint64_t>() <= 9000000000000000ULL) ||
                         (v.is_number_integer() && !v.is_number_unsigned() &&
                          std::llabs(v.get<std::int64_t>()) <= 9000000000000000LL);
@@ -417,7 +418,8 @@ json UnitsOf(const Reader& r, const json& numbers, const std::string& where, std
 }
 
 // one hand's pose, joints, contacts and naturalness of a version-1 record, in version 2
-void CompactHand(const Reader& r, json& h, const std::string& at, const std::vector<std::string>& links) {
+void CompactHand(const Reader& r, json& h, const std::string& at,
+                 const std::vector<std::string>& links) {
   json& contacts = h["contacts"];
   if (!contacts.is_array()) r.Fail(at + ".contacts", "an array", contacts);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -430,12 +432,14 @@ void CompactHand(const Reader& r, json& h, const std::string& at, const std::vec
     contacts[k] = std::move(row);
   }
   const json& pose = r.Field(h, at, "hand_pose");
-  json row = UnitsOf(r, r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position", 3);
+  json row =
+      UnitsOf(r, r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position", 3);
   for (json& q : UnitsOf(r, r.Field(pose, at + ".hand_pose", "quaternion_wxyz"),
                          at + ".hand_pose.quaternion_wxyz", 4))
     row.push_back(q);
   h["hand_pose"] = std::move(row);
-  h["joint_angles_rad"] = UnitsOf(r, r.Field(h, at, "joint_angles_rad"), at + ".joint_angles_rad", 0);
+  h["joint_angles_rad"] =
+      UnitsOf(r, r.Field(h, at, "joint_angles_rad"), at + ".joint_angles_rad", 0);
   if (h.contains("natural") && h["natural"].is_object()) {
     json natural = json::array();
     for (const std::string& key : kNaturalColumns)
@@ -516,11 +520,13 @@ void ExpandHand(const Reader& r, json& h, const std::string& at, const json& lin
     const json& link = row[0];
     if (!link.is_number_integer() || link.get<std::int64_t>() < 0 ||
         link.get<std::int64_t>() >= static_cast<std::int64_t>(links.size()))
-      r.Fail(ck + "[0]", "a link index from 0 to " + std::to_string(links.size() - 1) + " (into links)",
+      r.Fail(ck + "[0]",
+             "a link index from 0 to " + std::to_string(std::ssize(links) - 1) + " (into links)",
              link);
     std::array<double, 6> v;
     for (std::size_t c = 0; c < 6; ++c)
-      v[c] = FromUnits(r, row[c + 1], ck + "[" + std::to_string(c + 1) + "]", kContactColumns[c + 1]);
+      v[c] =
+          FromUnits(r, row[c + 1], ck + "[" + std::to_string(c + 1) + "]", kContactColumns[c + 1]);
     list[k] = {{"link", links[link.get<std::size_t>()]},
                {"position", {v[0], v[1], v[2]}},
                {"normal", {v[3], v[4], v[5]}}};
@@ -532,12 +538,14 @@ void ExpandHand(const Reader& r, json& h, const std::string& at, const json& lin
   std::array<double, 7> p;
   for (std::size_t c = 0; c < 7; ++c)
     p[c] = FromUnits(r, pose[c], at + ".hand_pose[" + std::to_string(c) + "]", kHandPoseColumns[c]);
-  h["hand_pose"] = {{"position", {p[0], p[1], p[2]}}, {"quaternion_wxyz", {p[3], p[4], p[5], p[6]}}};
+  h["hand_pose"] = {{"position", {p[0], p[1], p[2]}},
+                    {"quaternion_wxyz", {p[3], p[4], p[5], p[6]}}};
   r.Field(h, at, "joint_angles_rad");
   json& angles = h["joint_angles_rad"];
   if (!angles.is_array()) r.Fail(at + ".joint_angles_rad", "an array of numbers", angles);
   for (std::size_t k = 0; k < angles.size(); ++k)
-    angles[k] = FromUnits(r, angles[k], at + ".joint_angles_rad[" + std::to_string(k) + "]", "angle");
+    angles[k] =
+        FromUnits(r, angles[k], at + ".joint_angles_rad[" + std::to_string(k) + "]", "angle");
   if (h.contains("natural") && !h["natural"].is_null()) {
     const json& row = h["natural"];
     if (!row.is_array() || row.size() != kNaturalColumns.size())
@@ -551,8 +559,8 @@ void ExpandHand(const Reader& r, json& h, const std::string& at, const json& lin
 // a version-2 document with version-1 records: what the reader of version 1 reads
 void Expand(const Reader& r, json& doc) {
   const json& links = r.Field(doc, "document", "links");
-  if (!links.is_array() || !std::all_of(links.begin(), links.end(),
-                                        [](const json& l) { return l.is_string(); }))
+  if (!links.is_array() ||
+      !std::all_of(links.begin(), links.end(), [](const json& l) { return l.is_string(); }))
     r.Fail("links", "an array of link names", links);
   ExpectColumns(r, doc, "contact_columns", kContactColumns);
   ExpectColumns(r, doc, "hand_pose_columns", kHandPoseColumns);

@@ -156,9 +156,24 @@ TEST_F(QualityCommand, ScoresTheKthGraspOfAGraspsJsonOfEitherVersion) {
   const Ran run = Quality(Quoted(file) + " --grasp 1");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NEAR(json::parse(run.out)["epsilon"].get<double>(), 0.5 / 3.0, 1e-12);
+  // the same grasp in a version-1 file: contacts as objects, every field in the grasp
+  const json v1 = CubeGraspsJson(0.5);
+  json grasp = v1["grasp_defaults"];
+  for (const auto& [key, value] : v1["grasps"][0].items()) grasp[key] = value;
+  grasp["contacts"] = CubeGrasp(0.5)["contacts"];
+  for (json& c : grasp["contacts"]) c["link"] = "palm";
+  grasp["hand_pose"] = {{"position", {0, 0, 0}}, {"quaternion_wxyz", {1, 0, 0, 0}}};
+  grasp["volume"] = nullptr;
+  grasp["rejection"] = nullptr;
+  const json old_file = {{"format", "graspsim grasps 1"}, {"grasps", json::array({grasp})}};
+  const std::string old = Write("old.json", old_file.dump());
+  const Ran from_v1 = Quality(Quoted(old) + " --grasp 1");
+  ASSERT_EQ(from_v1.exit_code, 0) << from_v1.out;
+  EXPECT_EQ(json::parse(from_v1.out), json::parse(run.out));
   const Ran beyond = Quality(Quoted(file) + " --grasp 2");
   EXPECT_EQ(beyond.exit_code, 2) << beyond.out;
-  EXPECT_THAT(beyond.out, HasSubstr(file + ": --grasp 2: expected 1 to 1 (the grasps in the file)"));
+  EXPECT_THAT(beyond.out,
+              HasSubstr(file + ": --grasp 2: expected 1 to 1 (the grasps in the file)"));
 }
 
 TEST_F(QualityCommand, ReportsAGraspThatIsNotForceClosureWithItsReason) {

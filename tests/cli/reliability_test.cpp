@@ -52,13 +52,14 @@ std::string PreviousOutput(const std::string& folder) {
   return folder;
 }
 
-const std::string kPlan = "plan '" + kCylinder + "' --grasps 12 --threads 1 -q --no-png -o ";
+const std::string kPlan =
+    "plan '" + kCylinder + "' --grasps 30 --keep-rejected --threads 1 -q --no-png -o ";
 
 TEST(PlanCommand, OnAFullDiskExitsTwoKeepsThePreviousFilesAndLeavesNoTemporary) {
   TempDir dir;
   const std::string out = dir.File("out");
   fs::create_directory(out);
-  const Mount tmpfs("tmpfs", out, "tmpfs", 0, "size=16k");  // grasps.json of 12 grasps: ~150 kB
+  const Mount tmpfs("tmpfs", out, "tmpfs", 0, "size=16k");  // grasps.json of 30 grasps: ~32 kB
   if (!tmpfs.ok()) GTEST_SKIP() << "cannot mount a tmpfs here (" << tmpfs.error() << ")";
   PreviousOutput(out);
   const CliRun r = Graspsim(dir, kPlan + "'" + out + "'");

@@ -53,5 +53,22 @@ TEST(GraspsFuzzRegressions, EachIsRefusedWithItsNameAndTheReasonFound) {
   EXPECT_EQ(checked, static_cast<int>(reasons.size()));
 }
 
+TEST(GraspsFuzzSeeds, AreReadWhicheverVersionWroteThem) {
+  std::map<std::string, int> versions;  // format -> seeds
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(GRASPSIM_SOURCE_DIR) / "tests/fuzz/seeds/grasps")) {
+    SCOPED_TRACE(e.path().filename().string());
+    std::ifstream in(e.path(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    EXPECT_FALSE(ParseGraspsJson(text.str(), e.path().string()).empty());
+    const std::size_t at = text.str().find("\"graspsim grasps ");
+    ASSERT_NE(at, std::string::npos);
+    ++versions[text.str().substr(at + 1, 17)];
+  }
+  EXPECT_EQ(versions, (std::map<std::string, int>{{"graspsim grasps 1", 1},
+                                                  {"graspsim grasps 2", 1}}));
+}
+
 }  // namespace
 }  // namespace graspsim::planner

@@ -69,6 +69,53 @@ RunInfo SomeRun() {
   return info;
 }
 
+// every field of grasp a read back as b (the quaternion up to its sign)
+void ExpectSameGrasp(const GraspResult& a, const GraspResult& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.sample_seed, b.sample_seed);
+  EXPECT_EQ(a.grip, b.grip);
+  EXPECT_EQ(a.roll, b.roll);
+  EXPECT_EQ(a.p_WH, b.p_WH);
+  EXPECT_TRUE(a.q_WH.coeffs().isApprox(b.q_WH.coeffs(), 1e-15) ||
+              a.q_WH.coeffs().isApprox(-b.q_WH.coeffs(), 1e-15));
+  EXPECT_EQ(a.joints, b.joints);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t k = 0; k < a.contacts.size(); ++k) {
+    EXPECT_EQ(a.contacts[k].p_W, b.contacts[k].p_W);
+    EXPECT_EQ(a.contacts[k].n_W, b.contacts[k].n_W);
+    EXPECT_EQ(a.contacts[k].link, b.contacts[k].link);
+  }
+  EXPECT_EQ(a.quality.mu, b.quality.mu);
+  EXPECT_EQ(a.quality.edges, b.quality.edges);
+  EXPECT_EQ(a.quality.torque_scale, b.quality.torque_scale);
+  EXPECT_EQ(a.quality.torque_origin, b.quality.torque_origin);
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.volume, b.volume);
+  EXPECT_EQ(a.volume_computed, b.volume_computed);
+  EXPECT_EQ(a.force_closure, b.force_closure);
+  EXPECT_EQ(a.rejection, b.rejection);
+  EXPECT_EQ(a.approach_distance, b.approach_distance);
+  EXPECT_EQ(a.shake.has_value(), b.shake.has_value());
+  EXPECT_EQ(a.group, b.group);
+  EXPECT_EQ(a.group_size, b.group_size);
+  EXPECT_EQ(a.palm_gap, b.palm_gap);
+  ASSERT_EQ(a.natural.has_value(), b.natural.has_value());
+  if (a.natural) {
+    EXPECT_EQ(a.natural->score, b.natural->score);
+    EXPECT_EQ(a.natural->palm, b.natural->palm);
+    EXPECT_EQ(a.natural->wrap, b.natural->wrap);
+    EXPECT_EQ(a.natural->opposition, b.natural->opposition);
+    EXPECT_EQ(a.natural->comfort, b.natural->comfort);
+    EXPECT_EQ(a.natural->closure, b.natural->closure);
+  }
+  ASSERT_EQ(a.task.has_value(), b.task.has_value());
+  if (a.task) {
+    EXPECT_EQ(a.task->gravity_load, b.task->gravity_load);
+    EXPECT_EQ(a.task->worst_pose, b.task->worst_pose);
+    EXPECT_EQ(a.task->wrench_scale, b.task->wrench_scale);
+  }
+}
+
 TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   std::vector<GraspResult> grasps = {SomeGrasp(0), SomeGrasp(1)};
   grasps[1].rejection = "collides with obstacle wall at path pose 7";
@@ -103,50 +150,11 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   ASSERT_EQ(back.size(), 2u);
   EXPECT_GT(grasps[0].volume, 0);
   for (int i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
     GraspResult a = grasps[i];
     if (!a.volume_computed) a.volume = 0;  // written as null
-    const GraspResult& b = back[i];
-    EXPECT_EQ(a.id, b.id);
-    EXPECT_EQ(a.sample_seed, b.sample_seed);
-    EXPECT_EQ(a.grip, b.grip);
-    EXPECT_EQ(a.roll, b.roll);
-    EXPECT_EQ(a.p_WH, b.p_WH);
-    EXPECT_TRUE(a.q_WH.coeffs().isApprox(b.q_WH.coeffs(), 1e-15) ||
-                a.q_WH.coeffs().isApprox(-b.q_WH.coeffs(), 1e-15));
-    EXPECT_EQ(a.joints, b.joints);
-    ASSERT_EQ(a.contacts.size(), b.contacts.size());
-    for (std::size_t k = 0; k < a.contacts.size(); ++k) {
-      EXPECT_EQ(a.contacts[k].p_W, b.contacts[k].p_W);
-      EXPECT_EQ(a.contacts[k].n_W, b.contacts[k].n_W);
-      EXPECT_EQ(a.contacts[k].link, b.contacts[k].link);
-    }
-    EXPECT_EQ(a.quality.mu, b.quality.mu);
-    EXPECT_EQ(a.quality.edges, b.quality.edges);
-    EXPECT_EQ(a.quality.torque_scale, b.quality.torque_scale);
-    EXPECT_EQ(a.quality.torque_origin, b.quality.torque_origin);
-    EXPECT_EQ(a.epsilon, b.epsilon);
-    EXPECT_EQ(a.volume, b.volume);
-    EXPECT_EQ(a.volume_computed, b.volume_computed);
-    EXPECT_EQ(a.force_closure, b.force_closure);
-    EXPECT_EQ(a.rejection, b.rejection);
-    EXPECT_EQ(a.approach_distance, b.approach_distance);
-    EXPECT_EQ(a.shake.has_value(), b.shake.has_value());
-    EXPECT_EQ(a.group, b.group);
-    EXPECT_EQ(a.group_size, b.group_size);
-    EXPECT_EQ(a.palm_gap, b.palm_gap);
-    ASSERT_EQ(a.natural.has_value(), b.natural.has_value());
-    if (a.natural) {
-      EXPECT_EQ(a.natural->score, b.natural->score);
-      EXPECT_EQ(a.natural->palm, b.natural->palm);
-      EXPECT_EQ(a.natural->wrap, b.natural->wrap);
-      EXPECT_EQ(a.natural->opposition, b.natural->opposition);
-      EXPECT_EQ(a.natural->comfort, b.natural->comfort);
-      EXPECT_EQ(a.natural->closure, b.natural->closure);
-    }
-    ASSERT_TRUE(b.task);
-    EXPECT_EQ(a.task->gravity_load, b.task->gravity_load);
-    EXPECT_EQ(a.task->worst_pose, b.task->worst_pose);
-    EXPECT_EQ(a.task->wrench_scale, b.task->wrench_scale);
+    ExpectSameGrasp(a, back[i]);
+    EXPECT_TRUE(back[i].task);
   }
   EXPECT_TRUE(back[0].natural);
   EXPECT_FALSE(back[1].natural);
@@ -178,19 +186,23 @@ TEST(GraspsJson, ReScoringAGraspFromTheFileGivesTheSameEpsilon) {
   EXPECT_TRUE(q.force_closure);
 }
 
+// the message of the InputError ParseGraspsJson throws on doc, or "no error"
+std::string ParseError(const nlohmann::json& doc, const std::string& name) {
+  try {
+    ParseGraspsJson(doc.dump(), name);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(ParseGraspsJson, NamesTheBadElement) {
   GraspResult g = SomeGrasp(0);
-  RoundForRecord(g);
   nlohmann::json doc = nlohmann::json::parse(GraspsJson(SomeRun(), Summarize({g}), {g}));
   doc["grasps"][0]["hand_pose"] = {0, 0};
-  try {
-    ParseGraspsJson(doc.dump(), "out/grasps.json");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "out/grasps.json: grasps[0].hand_pose: expected a row of 7 numbers [px, py, pz, qw, "
-              "qx, qy, qz] (hand_pose_columns) (was [0,0])");
-  }
+  EXPECT_EQ(ParseError(doc, "out/grasps.json"),
+            "out/grasps.json: grasps[0].hand_pose: expected a row of 7 numbers [px, py, pz, qw, "
+            "qx, qy, qz] (hand_pose_columns) (was [0,0])");
   EXPECT_THROW(ParseGraspsJson("{not json", "x.json"), InputError);
   EXPECT_THROW(ParseGraspsJson("{}", "x.json"), InputError);
 }
@@ -216,10 +228,10 @@ std::vector<GraspResult> RecordedGrasps() {
 
 TEST(GraspsJson, WritesVersionTwoWithContactRowsAndTheRunsValuesOnceInTheHead) {
   const std::vector<GraspResult> grasps = RecordedGrasps();
-  const nlohmann::json doc = nlohmann::json::parse(GraspsJson(SomeRun(), Summarize(grasps), grasps));
+  const nlohmann::json doc =
+      nlohmann::json::parse(GraspsJson(SomeRun(), Summarize(grasps), grasps));
   EXPECT_EQ(doc["format"], "graspsim grasps 2");
-  EXPECT_EQ(doc["contact_columns"],
-            nlohmann::json({"link", "px", "py", "pz", "nx", "ny", "nz"}));
+  EXPECT_EQ(doc["contact_columns"], nlohmann::json({"link", "px", "py", "pz", "nx", "ny", "nz"}));
   EXPECT_EQ(doc["record_unit"].get<double>(), kRecordResolution);
   // the links the contacts name, sorted; each contact a row indexing into them
   EXPECT_EQ(doc["links"], nlohmann::json({"index_distal", "little_distal", "middle_distal", "palm",
@@ -286,42 +298,20 @@ TEST(ParseGraspsJson, ReadsAVersionOneFileAsTheSameGraspsAsItsVersionTwoRewrite)
   ASSERT_EQ(one.size(), 1u);
   ASSERT_EQ(two.size(), 1u);
   const GraspResult& a = one[0];
-  const GraspResult& b = two[0];
+  ExpectSameGrasp(a, two[0]);
   EXPECT_EQ(a.id, 198);
   EXPECT_EQ(a.sample_seed, 13478619391420535884ULL);
-  EXPECT_EQ(b.sample_seed, a.sample_seed);
-  EXPECT_EQ(b.grip, a.grip);
-  EXPECT_EQ(b.roll, a.roll);
-  EXPECT_EQ(b.p_WH, a.p_WH);
-  EXPECT_EQ(b.q_WH.coeffs(), a.q_WH.coeffs());
-  EXPECT_EQ(b.joints, a.joints);
   ASSERT_EQ(a.contacts.size(), 2u);
-  ASSERT_EQ(b.contacts.size(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_EQ(b.contacts[k].link, a.contacts[k].link);
-    EXPECT_EQ(b.contacts[k].p_W, a.contacts[k].p_W);
-    EXPECT_EQ(b.contacts[k].n_W, a.contacts[k].n_W);
-  }
   EXPECT_EQ(a.contacts[1].p_W.x(), 9.85e-05);
-  EXPECT_EQ(b.quality.mu, 0.5);
-  EXPECT_EQ(b.quality.edges, 8);
-  EXPECT_EQ(b.quality.torque_scale, a.quality.torque_scale);
-  EXPECT_EQ(b.quality.torque_origin, a.quality.torque_origin);
-  EXPECT_EQ(b.epsilon, a.epsilon);
-  EXPECT_EQ(b.volume_computed, false);
-  EXPECT_EQ(b.force_closure, a.force_closure);
-  EXPECT_TRUE(b.usable());
-  EXPECT_EQ(b.approach_distance, a.approach_distance);
-  EXPECT_EQ(b.palm_gap, a.palm_gap);
-  EXPECT_EQ(b.group_size, 13);
-  ASSERT_TRUE(a.natural && b.natural);
-  EXPECT_EQ(b.natural->score, a.natural->score);
-  EXPECT_EQ(b.natural->palm, a.natural->palm);
-  EXPECT_FALSE(b.natural->wrap);
-  EXPECT_EQ(b.natural->closure, a.natural->closure);
-  ASSERT_TRUE(b.task);
-  EXPECT_EQ(b.task->gravity_load, a.task->gravity_load);
-  EXPECT_FALSE(b.shake);
+  EXPECT_EQ(a.quality.mu, 0.5);
+  EXPECT_EQ(a.quality.edges, 8);
+  EXPECT_FALSE(a.volume_computed);
+  EXPECT_TRUE(a.usable());
+  EXPECT_EQ(a.group_size, 13);
+  ASSERT_TRUE(a.natural && a.task);
+  EXPECT_FALSE(a.natural->wrap);
+  EXPECT_EQ(a.task->gravity_load, 0.20602329056079194);
+  EXPECT_FALSE(a.shake);
   // the head reads the same from both
   EXPECT_EQ(ParsePlanFileInfo(rewritten, "x").summary.rejections,
             ParsePlanFileInfo(kVersionOne, "x").summary.rejections);
@@ -362,12 +352,7 @@ TEST(ParseGraspsJson, NamesTheGraspTheContactAndWhatAMalformedRowShouldBe) {
     SCOPED_TRACE(c.row);
     nlohmann::json doc = good;
     doc["grasps"][1]["contacts"][2] = nlohmann::json::parse(c.row);
-    try {
-      ParseGraspsJson(doc.dump(), "out/grasps.json");
-      ADD_FAILURE() << "expected InputError";
-    } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()), c.message);
-    }
+    EXPECT_EQ(ParseError(doc, "out/grasps.json"), c.message);
   }
   // a normal that is not unit after decoding is named as in version 1
   nlohmann::json doc = good;
@@ -375,14 +360,9 @@ TEST(ParseGraspsJson, NamesTheGraspTheContactAndWhatAMalformedRowShouldBe) {
   EXPECT_THROW(ParseGraspsJson(doc.dump(), "out/grasps.json"), InputError);
   doc = good;
   doc["format"] = "graspsim grasps 3";
-  try {
-    ParseGraspsJson(doc.dump(), "new/grasps.json");
-    ADD_FAILURE() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "new/grasps.json: format: expected \"graspsim grasps 1\" or \"graspsim grasps 2\" "
-              "(was \"graspsim grasps 3\")");
-  }
+  EXPECT_EQ(ParseError(doc, "new/grasps.json"),
+            "new/grasps.json: format: expected \"graspsim grasps 1\" or \"graspsim grasps 2\" "
+            "(was \"graspsim grasps 3\")");
 }
 
 TEST(RankGrasps, RanksByNaturalOrTaskWithEpsilonBreakingTies) {

@@ -176,7 +176,7 @@ TEST(ShakeGrasps, GivesBitwiseTheSameOutcomesOnOneThreadAsOnThree) {
 TEST(WritePlanFiles, TakesAtMost1100BytesPerUsableHumanHandGraspAndReadsBackToTheSameBytes) {
   // the shipped human-hand scene, 300 samples: 75 usable, 6 contacts and 32 joints each; the
   // file (head and rejected examples included) measured 1,819 B per usable grasp in version 1
-  // and 1,01x B in version 2 (scenes/cylinder.yaml, seed 1)
+  // and 1,041 B in version 2 (scenes/cylinder.yaml, seed 1)
   planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
   scene.planner.grasps = 300;
   scene.output.png = false;
