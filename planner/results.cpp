@@ -475,10 +475,11 @@ void Compact(const Reader& r, json& doc) {
   links.erase(std::unique(links.begin(), links.end()), links.end());
   json defaults = json::object();
   for (const char* key : kDefaultKeys) {
-    const bool shared = !list.empty() && std::all_of(list.begin(), list.end(), [&](const json& g) {
-      return g.contains(key) && g[key] == list[0][key];
-    });
-    if (shared) defaults[key] = list[0][key];
+    if (list.empty() || !list[0].is_object() || !list[0].contains(key)) continue;
+    const json& first = list[0].at(key);
+    if (std::all_of(list.begin(), list.end(),
+                    [&](const json& g) { return g.contains(key) && g.at(key) == first; }))
+      defaults[key] = first;
   }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = "grasps[" + std::to_string(i) + "]";
