@@ -257,7 +257,8 @@ struct QualityInput {
 };
 
 /// Reads {"contacts": [{"position", "normal"[, "link"]}...], "mu", "edges", "torque_origin",
-/// "torque_scale"} (a whole grasp record of grasps.json qualifies; other keys are ignored).
+/// "torque_scale"} (other keys are ignored: a grasp record of a version-1 grasps.json qualifies;
+/// for version 2, `graspsim quality FILE --grasp K` expands the record first).
 /// Throws InputError naming the element on malformed input.
 QualityInput ParseQualityInput(const std::string& json_text, const std::string& name_for_messages);
 
