@@ -19,6 +19,7 @@
 #include "sim/error.h"
 #include "sim/pose_check.h"
 #include "sim/primitive_distance.h"
+#include "sim/primitive_mesh_algorithm.h"
 
 namespace graspsim::sim {
 namespace {
@@ -132,6 +133,8 @@ struct DynamicsWorld::Impl {
   // declared in creation order: destroyed in reverse (bodies and joints before the world)
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
+  // hand primitives against the exact part mesh: far triangles skipped before GJK
+  PrimitiveMeshAlgorithms primitive_mesh{dispatcher, config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};

@@ -1,0 +1,179 @@
+#include "sim/primitive_mesh_algorithm.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btConcaveShape.h>
+#include <BulletCollision/CollisionShapes/btMultiSphereShape.h>
+#include <LinearMath/btPoolAllocator.h>
+
+#include <cmath>
+#include <new>
+
+#include "sim/bullet_convert.h"
+#include "sim/primitive_distance.h"
+
+namespace graspsim::sim {
+namespace {
+
+using Eigen::Vector3d;
+
+// The primitive's core (a segment or a rectangle) and radius in its own frame S, read from its
+// Bullet shape; kind kNone for any other shape (then every triangle goes to GJK).
+struct Core {
+  enum Kind { kNone, kSegment, kRectangle } kind = kNone;
+  Vector3d p0_S = Vector3d::Zero(), p1_S = Vector3d::Zero();  // segment ends
+  double half_x = 0, half_y = 0;                              // rectangle in z = 0 of S
+  double radius = 0;
+};
+
+Core ReadCore(const btCollisionShape& shape) {
+  Core c;
+  if (shape.getShapeType() == CAPSULE_SHAPE_PROXYTYPE) {
+    const auto& capsule = static_cast<const btCapsuleShape&>(shape);
+    Vector3d e = Vector3d::Zero();
+    e[capsule.getUpAxis()] = capsule.getHalfHeight();
+    c.kind = Core::kSegment;
+    c.p0_S = -e;
+    c.p1_S = e;
+    c.radius = capsule.getRadius();
+  } else if (shape.getShapeType() == MULTI_SPHERE_SHAPE_PROXYTYPE) {
+    // MakeBulletShape's RSS: four equal spheres at (-+hx, -+hy, 0), margin = radius
+    const auto& multi = static_cast<const btMultiSphereShape&>(shape);
+    if (multi.getSphereCount() != 4) return c;
+    const double r = multi.getSphereRadius(0);
+    const double hx = std::abs(multi.getSpherePosition(1).x());
+    const double hy = std::abs(multi.getSpherePosition(2).y());
+    const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+    for (int i = 0; i < 4; ++i) {
+      const btVector3& p = multi.getSpherePosition(i);
+      if (multi.getSphereRadius(i) != r || p.x() != sx[i] * hx || p.y() != sy[i] * hy ||
+          p.z() != 0)
+        return c;
+    }
+    if (multi.getMargin() != r) return c;
+    c.kind = Core::kRectangle;
+    c.half_x = hx;
+    c.half_y = hy;
+    c.radius = r;
+  }
+  return c;
+}
+
+// Bullet's triangle callback, skipping the triangles farther from the core than `cutoff` (set
+// for each pass by Begin).
+class CullingTriangleCallback : public btConvexTriangleCallback {
+ public:
+  using btConvexTriangleCallback::btConvexTriangleCallback;
+
+  // The core of `convex` placed in the mesh's frame M for this pass.
+  void Begin(const btCollisionObjectWrapper& convex, const btCollisionObjectWrapper& mesh,
+             double mesh_margin) {
+    core_ = ReadCore(*convex.getCollisionShape());
+    if (core_.kind == Core::kNone) return;
+    X_SM_ = ToEigen(convex.getWorldTransform().inverse() * mesh.getWorldTransform());
+    cutoff_ = core_.radius + mesh_margin + m_manifoldPtr->getContactBreakingThreshold() +
+              kCullSlack_m;
+  }
+
+  void processTriangle(btVector3* triangle, int part, int index) override {
+    if (core_.kind != Core::kNone) {
+      const Vector3d a = X_SM_ * ToEigen(triangle[0]), b = X_SM_ * ToEigen(triangle[1]),
+                     c = X_SM_ * ToEigen(triangle[2]);
+      if (core_.kind == Core::kRectangle) {
+        // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
+        if ((a.z() > cutoff_ && b.z() > cutoff_ && c.z() > cutoff_) ||
+            (a.z() < -cutoff_ && b.z() < -cutoff_ && c.z() < -cutoff_))
+          return;
+        if (RectangleTriangleClosest(core_.half_x, core_.half_y, a, b, c).distance > cutoff_)
+          return;
+      } else if (SegmentTriangleClosest(core_.p0_S, core_.p1_S, a, b, c).distance > cutoff_) {
+        return;
+      }
+    }
+    btConvexTriangleCallback::processTriangle(triangle, part, index);
+  }
+
+ private:
+  Core core_;
+  Eigen::Isometry3d X_SM_ = Eigen::Isometry3d::Identity();
+  double cutoff_ = 0;
+};
+
+// btConvexConcaveCollisionAlgorithm::processCollision (Bullet 3.24) with the culling callback.
+class PrimitiveMeshAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  PrimitiveMeshAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
+                         const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                         bool swapped)
+      : btActivatingCollisionAlgorithm(ci, body0, body1),
+        callback_(ci.m_dispatcher1, body0, body1, swapped),
+        swapped_(swapped) {}
+
+  void processCollision(const btCollisionObjectWrapper* body0,
+                        const btCollisionObjectWrapper* body1, const btDispatcherInfo& info,
+                        btManifoldResult* out) override {
+    const btCollisionObjectWrapper* convex = swapped_ ? body1 : body0;
+    const btCollisionObjectWrapper* mesh = swapped_ ? body0 : body1;
+    if (!mesh->getCollisionShape()->isConcave() || !convex->getCollisionShape()->isConvex())
+      return;
+    const auto* concave = static_cast<const btConcaveShape*>(mesh->getCollisionShape());
+    out->setPersistentManifold(callback_.m_manifoldPtr);
+    callback_.setTimeStepAndCounters(concave->getMargin(), info, convex, mesh, out);
+    callback_.m_manifoldPtr->setBodies(convex->getCollisionObject(), mesh->getCollisionObject());
+    callback_.Begin(*convex, *mesh, concave->getMargin());
+    concave->processAllTriangles(&callback_, callback_.getAabbMin(), callback_.getAabbMax());
+    out->refreshContactPoints();
+    callback_.clearWrapperData();
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;  // no continuous collision detection in these worlds
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    if (callback_.m_manifoldPtr) manifolds.push_back(callback_.m_manifoldPtr);
+  }
+
+ private:
+  CullingTriangleCallback callback_;
+  bool swapped_;
+};
+
+struct CreateFunc : public btCollisionAlgorithmCreateFunc {
+  CreateFunc(bool swapped_order, int pool_block) : pool_element_size(pool_block) {
+    m_swapped = swapped_order;
+  }
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override {
+    // the dispatcher's pool hands out blocks of its largest built-in algorithm; a larger one
+    // comes from the heap (freeCollisionAlgorithm tells them apart)
+    const int size = sizeof(PrimitiveMeshAlgorithm);
+    void* mem = size <= pool_element_size ? ci.m_dispatcher1->allocateCollisionAlgorithm(size)
+                                          : btAlignedAlloc(size, 16);
+    return new (mem) PrimitiveMeshAlgorithm(ci, body0, body1, m_swapped);
+  }
+  int pool_element_size;
+};
+
+}  // namespace
+
+PrimitiveMeshAlgorithms::PrimitiveMeshAlgorithms(btCollisionDispatcher& dispatcher,
+                                                 btCollisionConfiguration& config) {
+  const int block = config.getCollisionAlgorithmPool()->getElementSize();
+  forward_ = std::make_unique<CreateFunc>(false, block);
+  swapped_ = std::make_unique<CreateFunc>(true, block);
+  for (int primitive : {CAPSULE_SHAPE_PROXYTYPE, MULTI_SPHERE_SHAPE_PROXYTYPE}) {
+    dispatcher.registerCollisionCreateFunc(primitive, SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE,
+                                           forward_.get());
+    dispatcher.registerCollisionCreateFunc(SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE, primitive,
+                                           swapped_.get());
+  }
+}
+
+PrimitiveMeshAlgorithms::~PrimitiveMeshAlgorithms() = default;
+
+}  // namespace graspsim::sim
