@@ -6,7 +6,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "sim/bullet_convert.h"
 #include "sim/collision_mesh_impl.h"
 #include "sim/error.h"
+#include "sim/hull_support_shape.h"
 #include "sim/pose_check.h"
 #include "sim/primitive_distance.h"
 #include "sim/primitive_mesh_algorithm.h"
@@ -28,38 +28,6 @@ using Eigen::Isometry3d;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-
-// A face plane of a hull in the body frame: n . p = offset, n outward unit.
-struct Plane {
-  Vector3d n;
-  double offset;
-};
-
-std::vector<Plane> HullPlanes(const std::vector<Vector3d>& points) {
-  btConvexHullComputer hull;
-  hull.compute(points.data()->data(), 3 * sizeof(double), static_cast<int>(points.size()), 0, 0);
-  std::vector<Plane> planes;
-  for (int f = 0; f < hull.faces.size(); ++f) {
-    const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
-    const btConvexHullComputer::Edge* e = first;
-    std::vector<Vector3d> loop;
-    do {
-      loop.push_back(ToEigen(hull.vertices[e->getTargetVertex()]));
-      e = e->getNextEdgeOfFace();
-    } while (e != first && loop.size() < 10000);
-    // Newell's normal of the face loop
-    Vector3d n = Vector3d::Zero(), c = Vector3d::Zero();
-    for (std::size_t i = 0; i < loop.size(); ++i) {
-      n += loop[i].cross(loop[(i + 1) % loop.size()]);
-      c += loop[i];
-    }
-    if (n.norm() < 1e-18) continue;
-    n.normalize();
-    c /= static_cast<double>(loop.size());
-    planes.push_back({n, n.dot(c)});
-  }
-  return planes;
-}
 
 // Torque of a drive at angle q (see JointAxis::Drive) and the motor velocity that applies it.
 struct DriveCommand {
@@ -113,7 +81,7 @@ struct DynamicsWorld::Impl {
     Vector3d accel_W = Vector3d::Zero();  // articulation parts: applied as a force every step
     std::shared_ptr<const CollisionMesh> mesh;  // static mesh bodies
     Isometry3d X_WM = Isometry3d::Identity();
-    std::vector<Plane> planes;                   // hull bodies, body frame
+    std::shared_ptr<const PreparedHull> hull;   // hull bodies
     Vector3d torque_W = Vector3d::Zero();        // external torque applied every step
   };
   struct Joint {
@@ -248,27 +216,9 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
   }
   CheckPose(p.X_WB, "body pose X_WB");
   Impl::Body b;
-  if (!p.hull_B.empty()) {
-    if (p.hull_B.size() < 4) {
-      std::ostringstream s;
-      s << "body hull should have at least 4 points (was " << p.hull_B.size() << ")";
-      throw InputError(s.str());
-    }
-    for (const Vector3d& v : p.hull_B)
-      if (!v.allFinite()) throw InputError("body hull point should be finite (was not)");
-    // the hull shrunk by the margin, so that Bullet's hull + margin is the points' own hull
-    btConvexHullComputer shrunk;
-    shrunk.compute(p.hull_B.data()->data(), 3 * sizeof(double), static_cast<int>(p.hull_B.size()),
-                   p.hull_margin_m, 0.25);
-    if (shrunk.vertices.size() < 4) {
-      throw InputError("body hull should enclose a volume (its points are flat)");
-    }
-    auto hull = std::make_unique<btConvexHullShape>();
-    for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
-    hull->recalcLocalAabb();
-    hull->setMargin(p.hull_margin_m);
-    b.planes = HullPlanes(p.hull_B);
-    b.shape = std::move(hull);
+  if (p.hull || !p.hull_B.empty()) {
+    b.hull = p.hull ? p.hull : PrepareHull(p.hull_B, p.hull_margin_m);
+    b.shape = std::make_unique<HullSupportShape>(b.hull);
   } else {
     if (p.shapes.empty()) throw InputError("body should have a shape or a hull (had neither)");
     b.shape = Compound(p.shapes, b.children);
@@ -347,7 +297,7 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
 
 int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
   const BodyParams& base = a.base;
-  if (!base.hull_B.empty() || !(std::isfinite(base.mass) && base.mass > 0))
+  if (!base.hull_B.empty() || base.hull || !(std::isfinite(base.mass) && base.mass > 0))
     throw InputError("articulation base should be a dynamic body of primitives (mass > 0, no hull)");
   if (!(base.inertia_B.allFinite() && (base.inertia_B.array() > 0).all())) {
     std::ostringstream s;
@@ -565,10 +515,10 @@ double DynamicsWorld::SurfaceDistance(int index, const Vector3d& p_W) const {
     }
     return best;
   }
-  if (!b.planes.empty()) {
+  if (b.hull) {
     const Vector3d p_B = ToEigen(b.body->getCenterOfMassTransform().inverse() * ToBt(p_W));
     double d = -std::numeric_limits<double>::infinity();
-    for (const Plane& pl : b.planes) d = std::max(d, pl.n.dot(p_B) - pl.offset);
+    for (const HullPlane& pl : b.hull->planes) d = std::max(d, pl.n.dot(p_B) - pl.offset);
     return d;
   }
   throw InputError("surface distance should be asked of a static mesh or a hull body (was "

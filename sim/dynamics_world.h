@@ -27,6 +27,16 @@
 
 namespace graspsim::sim {
 
+/// A convex hull prepared once (shrunk by its margin, its faces and vertex graph) and shared
+/// read-only by every world that uses it (PrepareHull).
+struct PreparedHull;
+
+/// The convex hull of points_B (a body frame) for BodyParams::hull: Bullet's collision margin
+/// margin_m taken from inside it. Throws InputError for fewer than 4 points, a non-finite point
+/// or margin, or flat points.
+std::shared_ptr<const PreparedHull> PrepareHull(const std::vector<Eigen::Vector3d>& points_B,
+                                                double margin_m);
+
 /// Solver settings of a world.
 struct DynamicsParams {
   double timestep_s = 1.0 / 240;  ///< fixed step (s), > 0
@@ -40,11 +50,11 @@ struct BodyShape {
 };
 
 /// A rigid body. Its frame B is at its centre of mass with principal axes, so that its inertia
-/// is the diagonal `inertia_B`. Collision shape: `shapes` (a compound) or, when `hull_B` is not
-/// empty, the convex hull of those points (Bullet's collision margin `hull_margin_m` taken from
-/// inside it).
+/// is the diagonal `inertia_B`. Collision shape: `shapes` (a compound), or `hull` when set, or,
+/// when `hull_B` is not empty, PrepareHull(hull_B, hull_margin_m).
 struct BodyParams {
   std::vector<BodyShape> shapes;
+  std::shared_ptr<const PreparedHull> hull;
   std::vector<Eigen::Vector3d> hull_B;
   double hull_margin_m = 0;
   double mass = 0;                                    ///< kg; 0 = static

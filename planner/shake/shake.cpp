@@ -132,8 +132,11 @@ PreparedPart PreparePart(const ShakePart& part, ShakeMode mode) {
   if (mode == ShakeMode::kExactMesh) {
     out.mesh_W = sim::CollisionMesh::Build(part.mesh);
   } else {
-    for (const Vector3d& v : part.mesh.vertices)
-      out.hull_B.push_back(R.transpose() * (v - part.p_WCm));
+    // the hull once per part: every phase's world shares it
+    std::vector<Vector3d> points_B;
+    points_B.reserve(part.mesh.vertices.size());
+    for (const Vector3d& v : part.mesh.vertices) points_B.push_back(R.transpose() * (v - part.p_WCm));
+    out.hull_B = sim::PrepareHull(points_B, shake_internal::kHullMargin);
   }
   return out;
 }

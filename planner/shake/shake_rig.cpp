@@ -15,8 +15,6 @@ using Eigen::Vector3d;
 // Collision groups: hand bodies touch only the part.
 constexpr int kPartGroup = 1;
 constexpr int kHandGroup = 2;
-// Collision margin of the hull in the hull mode (m); the hull is shrunk by it first.
-constexpr double kHullMargin = 0.0005;
 // A joint chain whose DOFs all move less than this (rad) is rigid (e.g. finger metacarpals).
 constexpr double kRigidRange = 0.15;
 // A joint drive reaches its torque cap this far (rad) from the grasped angle.
@@ -301,8 +299,7 @@ Rig BuildHullRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const Pr
     }
   }
   sim::BodyParams b;
-  b.hull_B = part.hull_B;
-  b.hull_margin_m = kHullMargin;
+  b.hull = part.hull_B;
   b.mass = part.mass;
   b.inertia_B = part.principal_inertia;
   b.X_WB = part.X_WB;

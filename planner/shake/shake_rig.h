@@ -21,7 +21,7 @@ struct PreparedPart {
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();
   double mass = 0;
   std::shared_ptr<const sim::CollisionMesh> mesh_W;  ///< exact mode: the mesh, world frame
-  std::vector<Eigen::Vector3d> hull_B;               ///< hull mode: hull shrunk by its margin
+  std::shared_ptr<const sim::PreparedHull> hull_B;   ///< hull mode: the hull, shrunk by kHullMargin
 };
 
 /// A link of the grasp that has contacts: its hand (index into PreparedGrasp::hands), its push
@@ -52,6 +52,9 @@ struct PreparedGrasp {
   int contact_link_count = 0;                ///< distinct links named by the contacts (all hands)
   const Eigen::Isometry3d& X_WH() const { return hands.front().X_WH; }
 };
+
+/// Collision margin of the hull in the hull mode (m); the hull is shrunk by it first.
+inline constexpr double kHullMargin = 0.0005;
 
 /// What was placed in the world.
 struct Rig {
