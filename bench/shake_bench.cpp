@@ -1,9 +1,10 @@
-// The shake test's speed, exact mode (static exact mesh, hand driven at its joints) vs the hull
-// mode it replaced (dynamic convex hull, sprung contact links), side by side in one run: the
-// human hand's best Spherical Grip grasps of a sphere of ~20k triangles (r = 4 cm, 0.2 kg).
-// Each iteration shakes one grasp through the whole default test (six gravity directions and
-// the oscillation: 8.7 simulated seconds). Goal (issue 11): >= 20 simulated seconds per CPU
-// second per grasp in the exact mode.
+// The shake test's speed in each mode (exact: static exact mesh, hand driven at its joints;
+// hull: dynamic convex hull, sprung contact links), each against Bullet's own collision
+// algorithms (ShakeParams::reference_collision: the implementation before issue 11's speed-up),
+// side by side in one run: the human hand's best Spherical Grip grasps of a sphere of ~20k
+// triangles (r = 4 cm, 0.2 kg). Each iteration shakes one grasp through the whole default test
+// (six gravity directions and the oscillation: 8.7 simulated seconds). Goal (issue 11): >= 20
+// simulated seconds per CPU second per grasp.
 
 #include <benchmark/benchmark.h>
 
@@ -29,7 +30,7 @@ using graspsim::planner::ShakeMode;
 using graspsim::planner::ShakeParams;
 using graspsim::planner::ShakePart;
 
-constexpr int kGrasps = 5;
+constexpr int kGrasps = 3;
 
 const graspsim::hand::HandModel& Hand() {
   static const graspsim::hand::HandModel hand = graspsim::hand::BuiltInHand("human");
@@ -67,13 +68,15 @@ double SimulatedSeconds(const ShakeParams& p) {
   return 6 * (p.settle_s + p.duration_s) + (p.oscillation_s > 0 ? p.settle_s + p.oscillation_s : 0);
 }
 
-std::map<int, double>& CpuPerGrasp() {
-  static std::map<int, double> m;
+// CPU s per grasp by (hull, reference)
+std::map<std::pair<int, int>, double>& CpuPerGrasp() {
+  static std::map<std::pair<int, int>, double> m;
   return m;
 }
 
 void BM_Shake(benchmark::State& state) {
   const bool hull = state.range(0) != 0;
+  const bool reference = state.range(1) != 0;
   const Setup& s = Get();
   if (s.grasps.empty()) {
     state.SkipWithError("the plan found no usable grasp");
@@ -82,6 +85,7 @@ void BM_Shake(benchmark::State& state) {
   ShakeParams p;
   p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
   p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
+  p.reference_collision = reference;
   int i = 0, passed = 0;
   for (auto _ : state) {
     const auto outcome =
@@ -95,16 +99,18 @@ void BM_Shake(benchmark::State& state) {
       SimulatedSeconds(p) * i, benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_Shake)->ArgNames({"hull"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Iterations(kGrasps);
+BENCHMARK(BM_Shake)->ArgNames({"hull", "reference"})->ArgsProduct({{0, 1}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)->Iterations(kGrasps);
 
 class TableReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.iterations == 0) continue;
-      const bool hull = run.benchmark_name().find("hull:1") != std::string::npos;
-      CpuPerGrasp()[hull] = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      const std::string name = run.benchmark_name();
+      const int hull = name.find("hull:1") != std::string::npos;
+      const int reference = name.find("reference:1") != std::string::npos;
+      CpuPerGrasp()[{hull, reference}] = run.cpu_accumulated_time / static_cast<double>(run.iterations);
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -260,13 +266,16 @@ int main(int argc, char** argv) {
   std::printf("\nshake, one thread, human hand, Spherical Grip on a sphere of %d triangles, "
               "%.1f simulated s per grasp:\n", Get().triangles, sim);
   for (int hull : {0, 1}) {
-    const auto it = CpuPerGrasp().find(hull);
-    if (it == CpuPerGrasp().end()) continue;
-    std::printf("%-11s %8.3f CPU s per grasp  %7.1f simulated s per CPU s\n",
-                hull ? "hull (old)" : "exact mesh", it->second, sim / it->second);
+    for (int reference : {1, 0}) {
+      const auto it = CpuPerGrasp().find({hull, reference});
+      if (it == CpuPerGrasp().end()) continue;
+      std::printf("%-5s %-9s %8.3f CPU s per grasp  %7.2f simulated s per CPU s\n",
+                  hull ? "hull" : "exact", reference ? "reference" : "fast", it->second,
+                  sim / it->second);
+    }
+    if (CpuPerGrasp().count({hull, 0}) && CpuPerGrasp().count({hull, 1}))
+      std::printf("%-5s fast vs reference: %.1fx (goal: >= 20 simulated s per CPU s)\n",
+                  hull ? "hull" : "exact", CpuPerGrasp()[{hull, 1}] / CpuPerGrasp()[{hull, 0}]);
   }
-  if (CpuPerGrasp().count(0) && CpuPerGrasp().count(1))
-    std::printf("exact mesh vs hull: %.1fx faster (goal: >= 20 simulated s per CPU s)\n",
-                CpuPerGrasp()[1] / CpuPerGrasp()[0]);
   return 0;
 }

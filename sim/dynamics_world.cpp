@@ -102,7 +102,7 @@ struct DynamicsWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   // hand primitives against the exact part mesh: far triangles skipped before GJK
-  PrimitiveMeshAlgorithms primitive_mesh{dispatcher, config};
+  std::optional<PrimitiveMeshAlgorithms> primitive_mesh;
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
@@ -184,6 +184,7 @@ DynamicsWorld::DynamicsWorld(const DynamicsParams& params) : impl_(std::make_uni
     throw InputError(s.str());
   }
   impl_->params = params;
+  if (!params.reference_collision) impl_->primitive_mesh.emplace(impl_->dispatcher, impl_->config);
   impl_->world.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& info = impl_->world.getSolverInfo();
   info.m_numIterations = params.solver_iterations;
@@ -218,7 +219,15 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
   Impl::Body b;
   if (p.hull || !p.hull_B.empty()) {
     b.hull = p.hull ? p.hull : PrepareHull(p.hull_B, p.hull_margin_m);
-    b.shape = std::make_unique<HullSupportShape>(b.hull);
+    if (impl_->params.reference_collision) {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const btVector3& v : b.hull->vertices) hull->addPoint(v, false);
+      hull->recalcLocalAabb();
+      hull->setMargin(b.hull->margin);
+      b.shape = std::move(hull);
+    } else {
+      b.shape = std::make_unique<HullSupportShape>(b.hull);
+    }
   } else {
     if (p.shapes.empty()) throw InputError("body should have a shape or a hull (had neither)");
     b.shape = Compound(p.shapes, b.children);

@@ -41,6 +41,10 @@ std::shared_ptr<const PreparedHull> PrepareHull(const std::vector<Eigen::Vector3
 struct DynamicsParams {
   double timestep_s = 1.0 / 240;  ///< fixed step (s), > 0
   int solver_iterations = 30;     ///< sequential-impulse iterations per step, >= 1
+  /// Bullet's own collision algorithms (the implementation before issue 11, for benchmarks):
+  /// every triangle of a primitive's bounds through GJK, hull support by a dot product with
+  /// every vertex. Same contacts up to the hull's ties, slower.
+  bool reference_collision = false;
 };
 
 /// A convex primitive fixed to a body at X_BS in the body frame B.

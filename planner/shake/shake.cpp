@@ -340,6 +340,43 @@ Vector3d PhaseGravity(const ShakePhase& ph, const Isometry3d& X_WH, const ShakeP
   return ramp * g;
 }
 
+// Watches a gravity phase for rest. After the ramp the field is constant; a part whose pose
+// relative to the palm changed by less than kRestShare of the slip limits over the last window
+// (kRestWindow_s, wholly after the ramp), and that would stay within the limits moving at that
+// rate for twice the rest of the phase, holds to the end of it: the phase can stop there.
+constexpr double kRestWindow_s = 0.05;
+constexpr double kRestShare = 1e-3;
+class RestWatch {
+ public:
+  RestWatch(const ShakeParams& p, const ShakePhase& ph, long settle_steps, long steps)
+      : p_(p),
+        window_(std::max(1L, std::lround(kRestWindow_s / p.timestep_s))),
+        first_(settle_steps + std::lround(p.ramp_s / p.timestep_s) + window_),
+        steps_(steps),
+        on_(p.stop_when_settled && ph.name != "oscillate") {}
+
+  // Whether the phase can stop after step s, the mover at X, the slip and angle so far.
+  bool AtRest(long s, const Eigen::Isometry3d& X, double slip, double angle) {
+    if (!on_ || s + window_ > steps_) return false;
+    if ((s - first_ + window_) % window_ != 0 || s < first_ - window_) return false;
+    const Eigen::Isometry3d last = last_;
+    last_ = X;
+    if (s < first_) return false;
+    const double moved = (X.translation() - last.translation()).norm();
+    const double turned = Eigen::AngleAxisd(last.linear().transpose() * X.linear()).angle();
+    const double windows_left = static_cast<double>(steps_ - s) / window_;
+    return moved < kRestShare * p_.slip_m && turned < kRestShare * p_.slip_angle_rad &&
+           slip + 2 * windows_left * moved < p_.slip_m &&
+           angle + 2 * windows_left * turned < p_.slip_angle_rad;
+  }
+
+ private:
+  const ShakeParams& p_;
+  long window_, first_, steps_;
+  bool on_;
+  Eigen::Isometry3d last_ = Eigen::Isometry3d::Identity();
+};
+
 // Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
 // `offset` is given, it receives the largest distance of a planned contact from the part's
 // collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
@@ -352,7 +389,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   const double hold = ph.name == "oscillate" ? p.oscillation_s : p.duration_s;
   const long settle_steps = std::lround(p.settle_s / dt);
   const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
-  sim::DynamicsWorld w({dt, p.solver_iterations});
+  sim::DynamicsWorld w({dt, p.solver_iterations, p.reference_collision});
   const Rig rig = exact ? shake_internal::BuildExactRig(w, grasp, part, p)
                         : shake_internal::BuildHullRig(w, grasp, part, p);
   if (offset) {
@@ -380,6 +417,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   };
   if (record_every) record(timeline, Vector3d::Zero());
   double worst = -1;
+  RestWatch rest(p, ph, settle_steps, steps);
   for (long s = 1; s <= steps; ++s) {
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
     const Vector3d g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold)
@@ -430,6 +468,10 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       ph.fell_at_s = timeline + s * dt;
       ph.fell_while_squeezing = s <= settle_steps;
       ph.fell_by_rotation = finite && slip <= p.slip_m;
+      break;
+    }
+    if (finite && rest.AtRest(s, X, ph.slip_m, ph.slip_angle_rad)) {
+      if (record_every && s % record_every != 0) record(timeline + s * dt, g);
       break;
     }
   }

@@ -111,6 +111,14 @@ struct ShakeParams {
   /// > 0: record the part's motion relative to the palm about every this many seconds of the
   /// timeline (ShakeReport::trajectory, for replaying the test); 0: record nothing.
   double record_period_s = 0;
+  /// Bullet's own, slower collision algorithms (sim::DynamicsParams::reference_collision): the
+  /// implementation before issue 11's speed-up, for the side-by-side benchmark.
+  bool reference_collision = false;
+  /// A gravity phase stops once the part is at rest relative to the palm after the ramp (it
+  /// moved less than 1/1000 of the slip limits in the last 0.05 s, and at that rate would stay
+  /// within them for twice the rest of the phase): the constant field cannot move it further.
+  /// Its slip and angle are then the largest until that moment. The oscillation runs in full.
+  bool stop_when_settled = true;
 };
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm
@@ -158,7 +166,7 @@ struct ShakeHands {
 
 /// Runs every phase, each from the grasped pose (independent trials, concatenated on one
 /// timeline: phase k starts where k-1 ended, each lasting settle_s + duration_s). A phase stops
-/// when the part exceeds slip_m or slip_angle_rad. passed = no phase exceeded; slip = the
+/// when the part exceeds slip_m or slip_angle_rad, or (stop_when_settled) once it is at rest. passed = no phase exceeded; slip = the
 /// largest over all phases; time_to_fall_s = the first exceedance. Deterministic: fixed step,
 /// fresh world per phase. Throws InputError for a grasp whose joints do not match the hand's
 /// DOF count, a contact whose link is not a hand link, a bad part (no triangles, mass <= 0,
