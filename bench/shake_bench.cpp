@@ -86,6 +86,7 @@ void BM_Shake(benchmark::State& state) {
   p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
   p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
   p.reference_collision = reference;
+  p.stop_when_settled = !reference;
   int i = 0, passed = 0;
   for (auto _ : state) {
     const auto outcome =
@@ -225,6 +226,12 @@ int Agreement(int argc, char** argv) {
       const std::string dt = Flag(argc, argv, "dt", ""), iters = Flag(argc, argv, "iters", "");
       if (!dt.empty()) p.timestep_s = 1.0 / std::stod(dt);
       if (!iters.empty()) p.solver_iterations = std::stoi(iters);
+      // --reference=1: the implementation before the speed-up (Bullet's own collision
+      // algorithms, every phase run to its end)
+      if (Flag(argc, argv, "reference", "0") == "1") {
+        p.reference_collision = true;
+        p.stop_when_settled = false;
+      }
       const std::clock_t t0 = std::clock();
       const auto reports = graspsim::planner::ShakeGrasps(c.hand, chosen, c.part, p, threads);
       const double cpu = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
