@@ -8,6 +8,7 @@
 #include <BulletCollision/CollisionShapes/btMultiSphereShape.h>
 #include <LinearMath/btPoolAllocator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 
@@ -81,6 +82,7 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
     if (core_.kind != Core::kNone) {
       const Vector3d a = X_SM_ * ToEigen(triangle[0]), b = X_SM_ * ToEigen(triangle[1]),
                      c = X_SM_ * ToEigen(triangle[2]);
+      if (FarFromPlane(a, b, c)) return;
       if (core_.kind == Core::kRectangle) {
         // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
         if ((a.z() > cutoff_ && b.z() > cutoff_ && c.z() > cutoff_) ||
@@ -96,6 +98,29 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
   }
 
  private:
+  // Whether every core vertex lies beyond the cutoff on one side of the triangle's plane (the
+  // plane holds the triangle, so the core is farther from it than that): a cheap first test.
+  bool FarFromPlane(const Vector3d& a, const Vector3d& b, const Vector3d& c) const {
+    const Vector3d n = (b - a).cross(c - a);
+    const double len = n.norm();
+    if (!(len > 0)) return false;
+    const double reach = cutoff_ * len;  // distances scaled by |n|
+    const auto side = [&](const Vector3d& p) { return n.dot(p - a); };
+    double lo, hi;
+    if (core_.kind == Core::kSegment) {
+      lo = std::min(side(core_.p0_S), side(core_.p1_S));
+      hi = std::max(side(core_.p0_S), side(core_.p1_S));
+    } else {
+      const double hx = core_.half_x, hy = core_.half_y;
+      lo = hi = side(Vector3d(-hx, -hy, 0));
+      for (const Vector3d& p : {Vector3d(hx, -hy, 0), Vector3d(hx, hy, 0), Vector3d(-hx, hy, 0)}) {
+        lo = std::min(lo, side(p));
+        hi = std::max(hi, side(p));
+      }
+    }
+    return lo > reach || hi < -reach;
+  }
+
   Core core_;
   Eigen::Isometry3d X_SM_ = Eigen::Isometry3d::Identity();
   double cutoff_ = 0;
