@@ -1,5 +1,6 @@
 #include "sim/hull_support_shape.h"
 
+#include <BulletCollision/CollisionShapes/btCollisionMargin.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <cmath>
@@ -118,8 +119,10 @@ HullSupportShape::HullSupportShape(std::shared_ptr<const PreparedHull> hull)
     : hull_(std::move(hull)) {
   m_shapeType = CUSTOM_CONVEX_SHAPE_TYPE;
   setMargin(hull_->margin);
-  // as btConvexHullShape's cached bounds: the vertices' bounds grown by the margin
-  const btVector3 m(hull_->margin, hull_->margin, hull_->margin);
+  // the cached bounds of the btConvexHullShape it replaces, which were computed before its margin
+  // was set: the vertices' bounds grown by Bullet's default margin (they set when pairs form and
+  // the contact threshold, so the same bounds give the same contacts)
+  const btVector3 m(CONVEX_DISTANCE_MARGIN, CONVEX_DISTANCE_MARGIN, CONVEX_DISTANCE_MARGIN);
   setCachedLocalAabb(hull_->lo - m, hull_->hi + m);
 }
 

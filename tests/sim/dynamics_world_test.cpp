@@ -242,3 +242,84 @@ TEST(DynamicsWorld, RejectsAnArticulationLinkWhoseParentComesLater) {
 
 }  // namespace
 }  // namespace graspsim::sim
+
+namespace graspsim::sim {
+namespace {
+
+// A wavy floor of 2 x 60 x 60 triangles over [-0.1, 0.1]^2 (waves of 2 mm), its top at z ~ 0.
+TriangleMesh WavyFloor() {
+  TriangleMesh m;
+  const int n = 60;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double x = -0.1 + 0.2 * i / n, y = -0.1 + 0.2 * j / n;
+      m.vertices.emplace_back(x, y, 0.002 * std::sin(90 * x) * std::cos(70 * y));
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + n + 1;
+      m.triangles.push_back({a, b, b + 1});
+      m.triangles.push_back({a, b + 1, a + 1});
+    }
+  return m;
+}
+
+// Poses after dropping a tilted capsule and an RSS onto the wavy floor and letting them settle.
+std::vector<Isometry3d> DropOnWavyFloor(bool reference) {
+  DynamicsWorld w({1.0 / 240, 20, reference});
+  w.AddStaticMesh(CollisionMesh::Build(WavyFloor()), Isometry3d::Identity(), 0.5, 1, 2);
+  BodyParams c = Capsule(0.03);
+  c.X_WB.linear() = Eigen::AngleAxisd(0.3, Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  c.group = 2;
+  c.mask = 1;
+  BodyParams r = c;
+  r.shapes = {{Rss(0.005, 0.02, 0.01), Isometry3d::Identity()}};
+  r.X_WB.translation() = Vector3d(0.05, -0.04, 0.04);
+  const int bodies[2] = {w.AddBody(c), w.AddBody(r)};
+  for (int b : bodies) w.SetBodyAcceleration(b, Vector3d(0, 0, -9.81));
+  for (int s = 0; s < 240; ++s) w.Step();
+  return {w.BodyPose(bodies[0]), w.BodyPose(bodies[1])};
+}
+
+TEST(DynamicsWorld, PrimitivesOnAFineMeshMoveBitwiseAsWithBulletsOwnAlgorithm) {
+  // the fast algorithm skips only triangles GJK would give no contact for
+  const std::vector<Isometry3d> fast = DropOnWavyFloor(false), reference = DropOnWavyFloor(true);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(fast[i].translation().z(), 0.02) << i;  // it fell onto the floor
+    EXPECT_EQ(fast[i].translation(), reference[i].translation()) << i;
+    EXPECT_EQ(fast[i].linear(), reference[i].linear()) << i;
+  }
+}
+
+TEST(DynamicsWorld, HullOfManyPointsFallsAsBulletsHullShapeOnAMesh) {
+  // a ball of 2000 random points on a 3 cm sphere: its support by climbing equals the brute
+  // force one up to ties, which random points do not have
+  std::vector<Vector3d> points;
+  unsigned state = 12345;
+  const auto uniform = [&] { state = state * 1664525u + 1013904223u; return state / 4294967296.0; };
+  while (points.size() < 2000) {
+    const Vector3d v(2 * uniform() - 1, 2 * uniform() - 1, 2 * uniform() - 1);
+    if (v.norm() > 0.1 && v.norm() < 1) points.push_back(0.03 * v.normalized());
+  }
+  const auto drop = [&](bool reference) {
+    DynamicsWorld w({1.0 / 240, 20, reference});
+    w.AddStaticMesh(CollisionMesh::Build(Box(0.1, 0.05)), Isometry3d::Identity(), 0.5, 1, 2);
+    BodyParams b;
+    b.hull = PrepareHull(points, 0.0005);
+    b.mass = 0.1;
+    b.inertia_B = Vector3d::Constant(0.4 * 0.1 * 0.03 * 0.03);
+    b.X_WB = At(Vector3d(0.01, 0, 0.1));
+    b.group = 2;
+    b.mask = 1;
+    const int ball = w.AddBody(b);
+    w.SetBodyAcceleration(ball, Vector3d(0, 0, -9.81));
+    for (int s = 0; s < 240; ++s) w.Step();
+    return w.BodyPose(ball);
+  };
+  const Isometry3d fast = drop(false), reference = drop(true);
+  EXPECT_NEAR(fast.translation().z(), 0.08, 1e-3);  // resting on the box's top z = 0.05
+  EXPECT_LT((fast.translation() - reference.translation()).norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace graspsim::sim
