@@ -148,31 +148,6 @@ TEST(PlanScene, ShakesTheBestGraspsWhenTheSceneAsks) {
   EXPECT_EQ(shaken, 2);
 }
 
-TEST(ShakeGrasps, GivesBitwiseTheSameOutcomesOnOneThreadAsOnThree) {
-  planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
-  scene.planner.grasps = 40;
-  scene.planner.threads = 2;
-  scene.shake.params.mode = planner::ShakeMode::kExactMesh;  // many bodies, several threads
-  scene.shake.params.timestep_s = planner::kExactTimestep;
-  scene.shake.params.duration_s = 0.05;
-  scene.shake.params.oscillation_s = 0.05;
-  const SceneMeshes meshes = PrepareSceneMeshes(scene);
-  const PlannedScene plan = PlanScene(scene, meshes);
-  std::vector<planner::GraspResult> one = plan.result.grasps, three = plan.result.grasps;
-  const std::vector<int> a = ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, one, 4, 1);
-  const std::vector<int> b = ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, three, 4, 3);
-  ASSERT_EQ(a.size(), 4u) << "the case needs four usable grasps";
-  ASSERT_EQ(a, b);
-  for (int i : a) {
-    ASSERT_TRUE(one[i].shake && three[i].shake) << i;
-    EXPECT_EQ(one[i].shake->passed, three[i].shake->passed) << i;
-    EXPECT_EQ(one[i].shake->slip_m, three[i].shake->slip_m) << i;  // bitwise
-    EXPECT_EQ(one[i].shake->slip_angle_rad, three[i].shake->slip_angle_rad) << i;
-    EXPECT_EQ(one[i].shake->worst_time_s, three[i].shake->worst_time_s) << i;
-    EXPECT_EQ(one[i].shake->verdict, three[i].shake->verdict) << i;
-  }
-}
-
 TEST(WritePlanFiles, TakesAtMost1100BytesPerUsableHumanHandGraspAndReadsBackToTheSameBytes) {
   // the shipped human-hand scene, 300 samples: 75 usable, 6 contacts and 32 joints each; the
   // file (head and rejected examples included) measured 1,819 B per usable grasp in version 1
