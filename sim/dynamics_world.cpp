@@ -217,8 +217,8 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
   }
   CheckPose(p.X_WB, "body pose X_WB");
   Impl::Body b;
-  if (p.hull || !p.hull_B.empty()) {
-    b.hull = p.hull ? p.hull : PrepareHull(p.hull_B, p.hull_margin_m);
+  if (p.hull) {
+    b.hull = p.hull;
     if (impl_->params.reference_collision) {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const btVector3& v : b.hull->vertices) hull->addPoint(v, false);
@@ -306,7 +306,7 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
 
 int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
   const BodyParams& base = a.base;
-  if (!base.hull_B.empty() || base.hull || !(std::isfinite(base.mass) && base.mass > 0))
+  if (base.hull || !(std::isfinite(base.mass) && base.mass > 0))
     throw InputError("articulation base should be a dynamic body of primitives (mass > 0, no hull)");
   if (!(base.inertia_B.allFinite() && (base.inertia_B.array() > 0).all())) {
     std::ostringstream s;

@@ -54,13 +54,11 @@ struct BodyShape {
 };
 
 /// A rigid body. Its frame B is at its centre of mass with principal axes, so that its inertia
-/// is the diagonal `inertia_B`. Collision shape: `shapes` (a compound), or `hull` when set, or,
-/// when `hull_B` is not empty, PrepareHull(hull_B, hull_margin_m).
+/// is the diagonal `inertia_B`. Collision shape: `hull` when set (PrepareHull), else `shapes`
+/// (a compound).
 struct BodyParams {
   std::vector<BodyShape> shapes;
   std::shared_ptr<const PreparedHull> hull;
-  std::vector<Eigen::Vector3d> hull_B;
-  double hull_margin_m = 0;
   double mass = 0;                                    ///< kg; 0 = static
   Eigen::Vector3d inertia_B = Eigen::Vector3d::Zero();  ///< principal moments (kg m^2)
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();

@@ -166,12 +166,12 @@ struct ShakeHands {
 
 /// Runs every phase, each from the grasped pose (independent trials, concatenated on one
 /// timeline: phase k starts where k-1 ended, each lasting settle_s + duration_s). A phase stops
-/// when the part exceeds slip_m or slip_angle_rad, or (stop_when_settled) once it is at rest. passed = no phase exceeded; slip = the
-/// largest over all phases; time_to_fall_s = the first exceedance. Deterministic: fixed step,
-/// fresh world per phase. Throws InputError for a grasp whose joints do not match the hand's
-/// DOF count, a contact whose link is not a hand link, a bad part (no triangles, mass <= 0,
-/// non-finite values) or bad parameters, a two-hand grasp without hands.second or a one-hand
-/// grasp with it.
+/// when the part exceeds slip_m or slip_angle_rad, or (stop_when_settled) once it is at rest.
+/// passed = no phase exceeded; slip = the largest over all phases; time_to_fall_s = the first
+/// exceedance. Deterministic: fixed step, fresh world per phase. Throws InputError for a grasp
+/// whose joints do not match the hand's DOF count, a contact whose link is not a hand link, a
+/// bad part (no triangles, mass <= 0, non-finite values) or bad parameters, a two-hand grasp
+/// without hands.second or a one-hand grasp with it.
 ShakeReport ShakeTestReport(const ShakeHands& hands, const GraspResult& grasp,
                             const ShakePart& part, const ShakeParams& params);
 
