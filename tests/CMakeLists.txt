@@ -13,6 +13,18 @@ target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})
 
+# Test files compiled on their own, not in a unity batch: their file-local helpers (kScenes,
+# Slurp, CliRun, Box, Pose, kPi, ...) share names with another file's of the same folder
+set(GRASPSIM_UNITY_SKIP
+  cli/plan_command_slow_test.cpp cli/plan_interrupt_slow_test.cpp cli/render_command_test.cpp
+  cli/serve_command_slow_test.cpp planner/app/plan_scenes_slow_test.cpp
+  planner/app/shake_threads_slow_test.cpp planner/app/two_hands_scenes_slow_test.cpp
+  planner/plan_test.cpp planner/scene/scene_test.cpp planner/scene/scene_writer_test.cpp
+  planner/scene/study_test.cpp sim/feasibility_test.cpp sim/mesh_io_test.cpp
+  sim/mesh_orientation_test.cpp sim/mesh_precheck_test.cpp sim/shape_tessellation_test.cpp)
+list(TRANSFORM GRASPSIM_UNITY_SKIP PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set_source_files_properties(${GRASPSIM_UNITY_SKIP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
 function(graspsim_tests folder name)
   file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -36,6 +48,10 @@ function(graspsim_tests folder name)
     add_executable(${target} ${${kind}})
     target_link_libraries(${target} PRIVATE ${ARGN} graspsim_test_pch GTest::gtest_main)
     target_precompile_headers(${target} REUSE_FROM graspsim_test_pch)
+    # a folder's test files compile a few at a time as one unit (CMake's unity build): most of
+    # a test file's compile time is parsing the same library headers
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ${GRASPSIM_UNITY_BUILD}
+      UNITY_BUILD_BATCH_SIZE 6)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE
       GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
