@@ -85,6 +85,16 @@ struct Reader {
     if (!v.is_array() || v.size() != 3) Fail(where, "an array of 3 numbers", v);
     return {Number(v[0], where + "[0]"), Number(v[1], where + "[1]"), Number(v[2], where + "[2]")};
   }
+  // pose.quaternion_wxyz (a pose object at `where`): a unit quaternion
+  Eigen::Quaterniond Quaternion(const json& pose, const std::string& where) const {
+    const std::string at = where + ".quaternion_wxyz";
+    const json& q = Field(pose, where, "quaternion_wxyz");
+    if (!q.is_array() || q.size() != 4) Fail(at, "an array of 4 numbers", q);
+    const Eigen::Quaterniond quat(Number(q[0], at + "[0]"), Number(q[1], at + "[1]"),
+                                  Number(q[2], at + "[2]"), Number(q[3], at + "[3]"));
+    if (std::abs(quat.norm() - 1) > 1e-6) Fail(at, "a unit quaternion", q);
+    return quat;
+  }
   std::string String(const json& v, const std::string& where) const {
     if (!v.is_string()) Fail(where, "a string", v);
     return v.get<std::string>();
@@ -324,20 +334,35 @@ std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
 namespace {
 
 json ShakeJson(const ShakeOutcome& k) {
-  return json{{"passed", k.passed},
-               {"verdict", k.verdict},
-               {"failed_phase", k.failed_phase.empty() ? json() : json(k.failed_phase)},
-               {"while_squeezing", k.while_squeezing},
-               {"slip_m", k.slip_m},
-               {"slip_angle_rad", k.slip_angle_rad},
-               {"slip_direction_palm", Vec3(k.slip_direction_H)},
-               {"time_to_fall_s", k.time_to_fall_s ? json(*k.time_to_fall_s) : json()},
-               {"worst_time_s", k.worst_time_s},
-               {"contacts_planned", k.contacts_planned},
-               {"contacts_touching_at_end", k.contacts_touching_at_end},
-               {"max_contact_offset_m", k.max_contact_offset_m},
-               {"collision_shape", k.collision_shape},
+  json j{{"passed", k.passed},
+          {"verdict", k.verdict},
+          {"failed_phase", k.failed_phase.empty() ? json() : json(k.failed_phase)},
+          {"while_squeezing", k.while_squeezing},
+          {"slip_m", k.slip_m},
+          {"slip_angle_rad", k.slip_angle_rad},
+          {"slip_direction_palm", Vec3(k.slip_direction_H)},
+          {"time_to_fall_s", k.time_to_fall_s ? json(*k.time_to_fall_s) : json()},
+          {"worst_time_s", k.worst_time_s},
+          {"contacts_planned", k.contacts_planned},
+          {"contacts_touching_at_end", k.contacts_touching_at_end},
+          {"max_contact_offset_m", k.max_contact_offset_m},
+          {"collision_shape", k.collision_shape},
                {"squeeze_n", k.squeeze_n}};
+  // the strip (absent when none was drawn, as in files written before it existed)
+  if (!k.strip.empty()) j["strip"] = k.strip;
+  if (!k.strip_frames.empty()) {
+    json frames = json::array();
+    for (const ShakeMoment& m : k.strip_frames)
+      frames.push_back({{"label", m.label},
+                        {"t_s", m.t_s},
+                        {"phase", m.phase},
+                        {"slip_m", m.slip_m},
+                        {"slip_angle_rad", m.slip_angle_rad},
+                        {"part_motion", PoseJson(m.D_W.translation(),
+                                                 Eigen::Quaterniond(m.D_W.linear()))}});
+    j["strip_frames"] = std::move(frames);
+  }
+  return j;
 }
 
 // the file's head indented, each grasp compact on a line of its own: still one grasp per line to
@@ -789,6 +814,30 @@ struct HandState {
   std::vector<Contact> contacts;
 };
 
+// a shake object's strip_frames (at w + "strip_frames")
+std::vector<ShakeMoment> ReadShakeMoments(const Reader& r, const json& list, const std::string& w) {
+  const std::string at = w + "strip_frames";
+  if (!list.is_array()) r.Fail(at, "an array of frames", list);
+  std::vector<ShakeMoment> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string f = at + "[" + std::to_string(k) + "]";
+    const json& j = list[k];
+    ShakeMoment m;
+    m.label = r.String(r.Field(j, f, "label"), f + ".label");
+    m.t_s = r.Number(r.Field(j, f, "t_s"), f + ".t_s");
+    m.phase = r.String(r.Field(j, f, "phase"), f + ".phase");
+    m.slip_m = r.Number(r.Field(j, f, "slip_m"), f + ".slip_m");
+    m.slip_angle_rad = r.Number(r.Field(j, f, "slip_angle_rad"), f + ".slip_angle_rad");
+    const json& pose = r.Field(j, f, "part_motion");
+    m.D_W.translation() =
+        r.Vector(r.Field(pose, f + ".part_motion", "position"), f + ".part_motion.position");
+    m.D_W.linear() =
+        r.Quaternion(pose, f + ".part_motion").normalized().toRotationMatrix();
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 HandState ReadHandState(const Reader& r, const json& j, const std::string& at) {
   HandState h;
   const json& id = r.Field(j, at, "id");
@@ -801,15 +850,7 @@ HandState ReadHandState(const Reader& r, const json& j, const std::string& at) {
   h.roll = r.Number(r.Field(j, at, "roll_rad"), at + ".roll_rad");
     const json& pose = r.Field(j, at, "hand_pose");
     h.p_WH = r.Vector(r.Field(pose, at + ".hand_pose", "position"), at + ".hand_pose.position");
-    const json& q = r.Field(pose, at + ".hand_pose", "quaternion_wxyz");
-    if (!q.is_array() || q.size() != 4)
-      r.Fail(at + ".hand_pose.quaternion_wxyz", "an array of 4 numbers", q);
-    h.q_WH = Eigen::Quaterniond(r.Number(q[0], at + ".hand_pose.quaternion_wxyz[0]"),
-                                r.Number(q[1], at + ".hand_pose.quaternion_wxyz[1]"),
-                                r.Number(q[2], at + ".hand_pose.quaternion_wxyz[2]"),
-                                r.Number(q[3], at + ".hand_pose.quaternion_wxyz[3]"));
-    if (std::abs(h.q_WH.norm() - 1) > 1e-6)
-      r.Fail(at + ".hand_pose.quaternion_wxyz", "a unit quaternion", q);
+    h.q_WH = r.Quaternion(pose, at + ".hand_pose");
     const json& joints = r.Field(j, at, "joint_angles_rad");
     if (!joints.is_array()) r.Fail(at + ".joint_angles_rad", "an array of numbers", joints);
     h.joints.resize(static_cast<Eigen::Index>(joints.size()));
@@ -974,6 +1015,8 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
       if (sh.contains("collision_shape"))
         s.collision_shape = r.String(sh["collision_shape"], w + "collision_shape");
       if (sh.contains("squeeze_n")) s.squeeze_n = r.Number(sh["squeeze_n"], w + "squeeze_n");
+      if (sh.contains("strip")) s.strip = r.String(sh["strip"], w + "strip");
+      if (sh.contains("strip_frames")) s.strip_frames = ReadShakeMoments(r, sh["strip_frames"], w);
       g.shake = s;
     }
     out.push_back(std::move(g));
@@ -1065,14 +1108,7 @@ PlanFileInfo ParsePlanFileInfo(const std::string& json_text, const std::string& 
   if (doc.contains("part_pose")) {
     const json& pose = doc["part_pose"];
     info.X_WP.translation() = r.Vector(r.Field(pose, "part_pose", "position"), "part_pose.position");
-    const json& q = r.Field(pose, "part_pose", "quaternion_wxyz");
-    if (!q.is_array() || q.size() != 4) r.Fail("part_pose.quaternion_wxyz", "an array of 4 numbers", q);
-    const Eigen::Quaterniond quat(r.Number(q[0], "part_pose.quaternion_wxyz[0]"),
-                                  r.Number(q[1], "part_pose.quaternion_wxyz[1]"),
-                                  r.Number(q[2], "part_pose.quaternion_wxyz[2]"),
-                                  r.Number(q[3], "part_pose.quaternion_wxyz[3]"));
-    if (std::abs(quat.norm() - 1) > 1e-6) r.Fail("part_pose.quaternion_wxyz", "a unit quaternion", q);
-    info.X_WP.linear() = quat.normalized().toRotationMatrix();
+    info.X_WP.linear() = r.Quaternion(pose, "part_pose").normalized().toRotationMatrix();
   }
   if (doc.contains("settings")) ReadSettings(r, doc["settings"], info.settings);
   if (doc.contains("summary")) ReadSummary(r, doc["summary"], info.summary);

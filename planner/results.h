@@ -19,6 +19,19 @@
 
 namespace graspsim::planner {
 
+/// One picture of a shake strip (ShakeOutcome::strip_frames): where the part was relative to
+/// the palm at one moment of the test, drawn with the hand at its grasped pose.
+struct ShakeMoment {
+  std::string label;     ///< "start", "worst", "fell", "after fall" or "end"
+  double t_s = 0;        ///< timeline time
+  std::string phase;     ///< the trial: "+x", "-x", "+y", "-y", "+z", "-z" or "oscillate"
+  /// Rigid motion of the part with the palm held at its grasped pose: the part's points are at
+  /// D_W * p_W (p_W as grasped). Identity at the grasp.
+  Eigen::Isometry3d D_W = Eigen::Isometry3d::Identity();
+  double slip_m = 0;          ///< the part's centre-of-mass displacement relative to the palm
+  double slip_angle_rad = 0;  ///< its rotation relative to the palm
+};
+
 /// Outcome of the dynamic shake test of one grasp (planner/shake), with the reason.
 struct ShakeOutcome {
   bool passed = false;
@@ -44,6 +57,12 @@ struct ShakeOutcome {
   std::string collision_shape;     ///< "exact mesh" or "convex hull"
   double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N)
   double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
+  /// The three moments of the strip picture (ShakeParams::record_strip; README "Shake test"):
+  /// held: the start, the largest slip, the end of the test; failed: the start of the failing
+  /// trial, the moment it fell, and the part a little later (the trial run on unjudged).
+  /// Empty when not recorded.
+  std::vector<ShakeMoment> strip_frames;
+  std::string strip;               ///< file name of the strip picture (beside grasps.json); "" none
 };
 
 /// One hand's grasp within a two-hand grasp (planner/two_hands.h): its own sample, final pose,

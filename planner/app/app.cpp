@@ -314,8 +314,16 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
   info.approach = plan.result.approach;
   info.X_WP = plan.request.X_WP;
   if (plan.second) info.two_hands = plan.second->info;
+  // the shake strips first, so that grasps.json names only strips that were written
+  std::vector<planner::GraspResult> grasps = plan.result.grasps;
+  std::vector<int> shaken;
+  for (std::size_t i = 0; i < grasps.size(); ++i)
+    if (grasps[i].shake) shaken.push_back(static_cast<int>(i));
+  const std::vector<std::string> strips =
+      WriteSceneShakeStrips(plan.scene, dir, plan.request, plan.hand, grasps, shaken,
+                            plan.second ? &plan.second->hand : nullptr);
   const std::string json = (fs::path(dir) / "grasps.json").string();
-  sim::WriteFileAtomically(json, planner::GraspsJson(info, plan.result.summary, plan.result.grasps));
+  sim::WriteFileAtomically(json, planner::GraspsJson(info, plan.result.summary, grasps));
   written.push_back(json);
   if (plan.scene.output.csv) {
     const std::string csv = (fs::path(dir) / "grasps.csv").string();
@@ -337,6 +345,7 @@ std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::str
                                       plan.second ? &plan.second->hand : nullptr))
       written.push_back(p);
   }
+  written.insert(written.end(), strips.begin(), strips.end());
   return written;
 }
 

@@ -166,8 +166,10 @@ void RequireResumable(const planner::SceneSpec& scene);
 /// RequireResumable.
 PlanToResume ReadPlanToResume(const std::string& dir, const std::string& scene_path = "");
 
-/// Writes grasps.json, grasps.csv (output.csv) and the pictures of the best output.top grasps
-/// (output.png) into dir, creating it. Returns the paths written, grasps.json first.
+/// Writes grasps.json, grasps.csv (output.csv), the pictures of the best output.top grasps and
+/// the shake strip of every shaken grasp (output.png; shake_<rank>_id<id>.png, named in the
+/// grasp's shake object) into dir, creating it. Returns the paths written: grasps.json, then
+/// grasps.csv, the pictures (contact_sheet.png last of them), then the strips.
 std::vector<std::string> WritePlanFiles(const PlannedScene& plan, const std::string& dir);
 
 /// The output folder of a scene: `given` if not empty, else output.dir, else out/<scene name>.
@@ -234,7 +236,8 @@ PlanFile ReadPlanFile(const std::string& path, const std::string& scene_path = "
 planner::ShakePart SceneShakePart(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                                   const Eigen::Isometry3d& X_WP);
 
-/// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake, over
+/// The shake test of the best `top` usable grasps (in rank order), filling grasp.shake (with
+/// the strip's moments, ShakeParams::record_strip), over
 /// `threads` worker threads (0 = all cores; the outcomes do not depend on it, bit for bit).
 /// A two-hand grasp is held by `hand` and the scene's second_hand (InputError naming the scene
 /// when it has none). Returns the indices (into grasps) of the grasps shaken.
@@ -250,8 +253,13 @@ planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const Sce
                                       const hand::HandModel& hand, const Eigen::Isometry3d& X_WP,
                                       const planner::GraspResult& grasp, double record_period_s);
 
-/// Writes the shake outcomes of `shaken` back into the grasps.json at plan.path (atomically,
-/// everything else in the file unchanged).
-void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken);
+/// Writes the shake strips of `shaken` beside the grasps.json at plan.path when the scene writes
+/// pictures (output.png; shake_<rank>_id<id>.png, the part at plan.X_WP, the hand and the second
+/// hand the scene's), then their shake outcomes with the strips' names back into that file
+/// (atomically, everything else in the file unchanged). Returns the strips written. Throws
+/// InputError naming a strip that cannot be written (grasps.json is then left as it was).
+std::vector<std::string> WriteShakeOutcomes(PlanFile& plan, const SceneMeshes& meshes,
+                                            const hand::HandModel& hand,
+                                            const std::vector<int>& shaken);
 
 }  // namespace graspsim::app

@@ -1,9 +1,12 @@
 // graspsim render: the scene as the planner sees it before it starts (part, see-through
 // obstacles, the approach arrow at the snapped point, the open hand where its approach starts).
+#include <algorithm>
+
 #include "planner/app/app.h"
 #include "planner/app/pictures.h"
 #include "planner/render/grasp_render.h"
 #include "planner/render/hand_render.h"
+#include "planner/render/shake_strip.h"
 #include "sim/error.h"
 #include "sim/mesh_geometry.h"
 #include "sim/renderer.h"
@@ -16,6 +19,11 @@ const sim::Colour kPartColour{0.62f, 0.68f, 0.77f};
 const sim::Colour kObstacleColour{0.80f, 0.78f, 0.74f};
 constexpr float kObstacleOpacity = 0.35f;
 const sim::Colour kGcpColour{0.15f, 0.65f, 0.25f};
+
+// the approach as the planner resolved it for this request (the direction the pictures face)
+Eigen::Vector3d ApproachDirection(const planner::PlanRequest& request) {
+  return planner::ResolveApproach(request.approach, request.part_mesh_P, request.X_WP).d_W;
+}
 
 }  // namespace
 
@@ -99,6 +107,23 @@ planner::GraspPictureOptions GraspPictureOptionsOf(const planner::SceneSpec& sce
   return options;
 }
 
+std::vector<std::string> WriteSceneShakeStrips(const planner::SceneSpec& scene,
+                                               const std::string& dir,
+                                               const planner::PlanRequest& request,
+                                               const hand::HandModel& hand,
+                                               std::vector<planner::GraspResult>& grasps,
+                                               const std::vector<int>& shaken,
+                                               const hand::HandModel* second_hand) {
+  if (!scene.output.png || shaken.empty()) return {};
+  planner::ShakeStripSettings settings;
+  settings.width = std::max(1, scene.render.width / 2);
+  settings.height = std::max(1, scene.render.height / 2);
+  settings.supersample = scene.render.supersample;
+  settings.picture = GraspPictureOptionsOf(scene);
+  return planner::WriteShakeStrips(dir, request, hand, grasps, shaken,
+                                   ApproachDirection(request), settings, second_hand);
+}
+
 sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& meshes,
                             const planner::GraspResult& grasp, const std::string& view_name,
                             int width, int height, int supersample) {
@@ -114,11 +139,8 @@ sim::Image RenderSceneGrasp(const planner::SceneSpec& scene, const SceneMeshes& 
   }
   const hand::HandModel hand = SceneHand(scene);
   const planner::PlanRequest request = ScenePlanRequest(scene, meshes, hand);
-  // the approach as the planner resolved it for this request (the direction the pictures face)
-  const planner::ApproachLine line =
-      planner::ResolveApproach(request.approach, request.part_mesh_P, request.X_WP);
   sim::Renderer renderer(width, height, supersample);
-  return planner::RenderGrasp(renderer, request, hand, grasp, line.d_W, options);
+  return planner::RenderGrasp(renderer, request, hand, grasp, ApproachDirection(request), options);
 }
 
 }  // namespace graspsim::app

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "planner/app/app.h"
+#include "planner/app/pictures.h"
 #include "sim/atomic_file.h"
 #include "sim/error.h"
 
@@ -79,7 +80,8 @@ std::vector<int> ShakeGrasps(const planner::SceneSpec& scene, const SceneMeshes&
   std::map<std::pair<double, bool>, std::vector<int>> batches;
   for (int i : shaken) batches[{grasps[i].quality.mu, grasps[i].pair.has_value()}].push_back(i);
   for (const auto& [key, indices] : batches) {
-    const planner::ShakeParams params = GraspShakeParams(scene, grasps[indices.front()]);
+    planner::ShakeParams params = GraspShakeParams(scene, grasps[indices.front()]);
+    params.record_strip = true;  // the strip's moments: a few poses, the outcome unchanged
     std::vector<planner::GraspResult> batch;
     for (int i : indices) batch.push_back(grasps[i]);
     const planner::ShakeHands hands(hand, key.second ? &*second : nullptr);
@@ -101,12 +103,23 @@ planner::ShakeReport ShakeGraspReport(const planner::SceneSpec& scene, const Sce
                                   SceneShakePart(scene, meshes, X_WP), params);
 }
 
-void WriteShakeOutcomes(const PlanFile& plan, const std::vector<int>& shaken) {
+std::vector<std::string> WriteShakeOutcomes(PlanFile& plan, const SceneMeshes& meshes,
+                                            const hand::HandModel& hand,
+                                            const std::vector<int>& shaken) {
+  std::optional<hand::HandModel> second;  // two-hand grasps: the scene's second hand
+  for (int i : shaken)
+    if (plan.grasps[i].pair && !second) second = SecondSceneHand(plan.scene, plan.grasps[i]);
+  planner::PlanRequest request = ScenePlanRequest(plan.scene, meshes, hand);
+  request.X_WP = plan.X_WP;
+  const std::vector<std::string> strips = WriteSceneShakeStrips(
+      plan.scene, fs::path(plan.path).parent_path().string(), request, hand, plan.grasps, shaken,
+      second ? &*second : nullptr);
   std::vector<std::pair<int, planner::ShakeOutcome>> outcomes;
   for (int i : shaken)
     if (plan.grasps[i].shake) outcomes.emplace_back(i, *plan.grasps[i].shake);
   sim::WriteFileAtomically(plan.path, planner::WithShakeOutcomes(sim::ReadWholeFile(plan.path),
                                                                  plan.path, outcomes));
+  return strips;
 }
 
 }  // namespace graspsim::app

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -169,9 +171,14 @@ void RunPlan(const PlanOptions& o) {
   if (scene.output.csv) std::cout << ", " << written[1];
   std::cout << "\n";
   const std::size_t tables = scene.output.csv ? 2 : 1;
-  if (written.size() > tables)
-    std::cout << "pictures:       " << written.size() - tables - 1 << " grasps and "
-              << written.back() << "\n";
+  const auto strip = std::find_if(written.begin() + tables, written.end(), [](const std::string& p) {
+    return std::filesystem::path(p).filename().string().rfind("shake_", 0) == 0;
+  });
+  if (strip != written.begin() + tables)
+    std::cout << "pictures:       " << strip - written.begin() - tables - 1 << " grasps and "
+              << *(strip - 1) << "\n";
+  if (strip != written.end())
+    std::cout << "shake strips:   " << written.end() - strip << " (" << *strip << ", ...)\n";
   if (plan.result.summary.interrupted) {
     std::cout << "continue with:  graspsim plan --resume " << out << "\n";
     throw Exit{kExitInterrupted};

@@ -1,6 +1,6 @@
 // graspsim shake GRASPS.json [--top N] [--scene SCENE]: the dynamic shake test of the best usable
-// grasps of a plan (app::ShakeGrasps); prints a table and writes the outcomes back into
-// GRASPS.json (atomically), leaving everything else in the file as it was.
+// grasps of a plan (app::ShakeGrasps); writes a strip picture of each beside GRASPS.json and the
+// outcomes back into it (atomically), leaving everything else in the file as it was; prints a table.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -28,11 +28,13 @@ void Run(const ShakeOptions& o) {
   const planner::ShakeParams& p = scene.shake.params;
   const int top = o.top ? *o.top : scene.shake.top;
   std::vector<int> shaken;
+  std::vector<std::string> strips;
   hand::HandModel hand = app::SceneHand(scene);
   app::WithThreads(scene.planner.threads, [&] {
     const app::SceneMeshes meshes = app::PrepareSceneMeshes(scene);
     shaken = app::ShakeGrasps(scene, meshes, hand, plan.X_WP, plan.grasps, top,
                               scene.planner.threads);
+    if (!shaken.empty()) strips = app::WriteShakeOutcomes(plan, meshes, hand, shaken);
   });
   std::printf("scene:   %s (part %.3f kg, hand %s)\n", plan.scene_path.c_str(),
               scene.part.mass.value_or(1.0), hand.name().c_str());
@@ -55,8 +57,8 @@ void Run(const ShakeOptions& o) {
     std::cout << "no usable grasp to shake\n";
     throw Exit{kExitUnusable};
   }
-  app::WriteShakeOutcomes(plan, shaken);
   std::cout << "passed:  " << passed << " of " << shaken.size() << "\nwrote:   " << o.grasps << "\n";
+  for (const std::string& s : strips) std::cout << "strip:   " << s << "\n";
 }
 
 }  // namespace

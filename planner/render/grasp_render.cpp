@@ -10,6 +10,7 @@
 #include "hand/kinematics.h"
 #include "planner/approach.h"
 #include "planner/grouping.h"
+#include "planner/render/shake_strip.h"
 #include "sim/bitmap_font.h"
 #include "sim/contact_sheet.h"
 #include "sim/mesh_geometry.h"
@@ -349,22 +350,40 @@ sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
                        const hand::HandModel& hand, const GraspResult& grasp,
                        const Vector3d& approach_W, const GraspPictureOptions& options,
                        const hand::HandModel* second_hand) {
+  return RenderGraspMoments(renderer, request, hand, grasp, approach_W, {Isometry3d::Identity()},
+                            options, second_hand)
+      .front();
+}
+
+std::vector<sim::Image> RenderGraspMoments(sim::Renderer& renderer, const PlanRequest& request,
+                                           const hand::HandModel& hand, const GraspResult& grasp,
+                                           const Vector3d& approach_W,
+                                           const std::vector<Isometry3d>& part_motions_W,
+                                           const GraspPictureOptions& options,
+                                           const hand::HandModel* second_hand) {
   std::vector<Vector3d> hand_W;
   sim::RenderScene scene =
       HandAndPart(request, hand, grasp, options.hand, &hand_W, second_hand);
   const Vector3d fixed = sim::ViewDirection(options.view, approach_W);
   sim::Camera camera;
   if (options.choose_view) {
-    const GraspView view = ChooseGraspView(request, hand, grasp, fixed);
+    const Vector3d direction_W = options.view_direction_W
+                                     ? *options.view_direction_W
+                                     : ChooseGraspView(request, hand, grasp, fixed).direction_W;
     camera = sim::FramePoints(GraspFramingPoints(request, hand_W, grasp, 0.15 * hand.size().length_m),
-                              view.direction_W, renderer.aspect(), 30.0, 0.06);
+                              direction_W, renderer.aspect(), 30.0, 0.06);
   } else {
     camera = sim::FrameScene(scene, options.view, renderer.aspect(), approach_W);
   }
-  AddObstacles(scene, request);
-  sim::Image image = renderer.Render(scene, camera);
-  if (!grasp.usable() && options.label_rejected) LabelRejected(image, grasp.rejection);
-  return image;
+  if (options.obstacles) AddObstacles(scene, request);
+  std::vector<sim::Image> images;
+  for (const Isometry3d& D_W : part_motions_W) {
+    scene.meshes.front().X_WM = D_W * request.X_WP;  // PartOnly's part
+    sim::Image image = renderer.Render(scene, camera);
+    if (!grasp.usable() && options.label_rejected) LabelRejected(image, grasp.rejection);
+    images.push_back(std::move(image));
+  }
+  return images;
 }
 
 namespace {
@@ -455,6 +474,7 @@ std::vector<std::string> WriteGraspSnapshots(const std::string& dir, const PlanR
       std::snprintf(extra, sizeof extra, ", natural %.2f", g.natural->score);
       second += extra;
     }
+    if (g.shake) second += "\nshake: " + ShakeShortVerdict(*g.shake);
     captions.push_back(std::string(caption) + "\n" + second);
   }
   const sim::Image sheet =

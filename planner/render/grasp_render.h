@@ -4,6 +4,7 @@
 // show; snapshots of the best grasps and a contact sheet of them.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct GraspPictureOptions {
   sim::View view = sim::View::kIso;  ///< the fixed view, and the one preferred among equals
   /// A rejected grasp's picture says so with its reason in a red band across the top.
   bool label_rejected = true;
+  /// With choose_view: look along this unit direction instead of the one ChooseGraspView picks
+  /// (framed the same way). Unset: ChooseGraspView's.
+  std::optional<Eigen::Vector3d> view_direction_W;
+  /// false: leave the obstacles out (the shake test holds the part in free space).
+  bool obstacles = true;
 };
 
 /// The scene of one grasp: part at its pose, obstacles see-through, the hand in the grasp's
@@ -73,6 +79,16 @@ sim::Image RenderGrasp(sim::Renderer& renderer, const PlanRequest& request,
                        const Eigen::Vector3d& approach_W, const GraspPictureOptions& options = {},
                        const hand::HandModel* second_hand = nullptr);
 
+/// RenderGrasp once per part motion D_W (the part's points at D_W * p_W: moments of the shake
+/// test, ShakeMoment::D_W), the hand, the contacts and the camera as at the grasp: the scene is
+/// built once.
+std::vector<sim::Image> RenderGraspMoments(sim::Renderer& renderer, const PlanRequest& request,
+                                           const hand::HandModel& hand, const GraspResult& grasp,
+                                           const Eigen::Vector3d& approach_W,
+                                           const std::vector<Eigen::Isometry3d>& part_motions_W,
+                                           const GraspPictureOptions& options = {},
+                                           const hand::HandModel* second_hand = nullptr);
+
 /// Writes "REJECTED: <reason>" in a red band across the top of the image (cut to fit).
 void LabelRejected(sim::Image& image, const std::string& reason);
 
@@ -91,7 +107,8 @@ struct SnapshotSettings {
 
 /// Writes grasp_<k>_id<id>.png for the best grasp of each of the first `top` groups of the
 /// ranked and grouped list (planner/grouping.h) and contact_sheet.png with captions (k, id,
-/// epsilon, contacts or reason, group size, natural score) into `dir`; returns the paths
+/// epsilon, contacts or reason, group size, natural score, the shake verdict's short form when
+/// shaken) into `dir`; returns the paths
 /// written. Without usable grasps: the first `top` grasps labelled as rejected when
 /// settings.rejected, else only contact_sheet.png showing the part and the rejection counts.
 /// Nothing is written for an empty list. Throws InputError if a file cannot be written.

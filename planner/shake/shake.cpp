@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <cstdio>
 #include <cstdlib>
@@ -72,6 +73,7 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.other_torque_nm, "other_torque_nm");
   CheckNonNegative(p.contact_patch_radius_m, "contact_patch_radius_m");
   CheckNonNegative(p.record_period_s, "record_period_s");
+  CheckNonNegative(p.strip_after_fall_s, "strip_after_fall_s");
   if (!(p.bone_mass_fraction > 0 && p.bone_mass_fraction <= 0.1)) {
     std::ostringstream s;
     s << "shake parameter bone_mass_fraction should be in (0, 0.1] (was "
@@ -377,13 +379,26 @@ class RestWatch {
   Eigen::Isometry3d last_ = Eigen::Isometry3d::Identity();
 };
 
+// The strip's moments of one phase (ShakeParams::record_strip): its start, its worst step (the
+// fall when it fell), its last step, and the part strip_after_fall_s after a fall.
+struct PhaseMoments {
+  ShakeMoment start, worst, end;
+  std::optional<ShakeMoment> after_fall;
+};
+
+// The strip's run-on after a fall stops once the part is this many times the slip limits away.
+constexpr double kAfterFallLimits = 5;
+
 // Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
 // `offset` is given, it receives the largest distance of a planned contact from the part's
 // collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
-// motion relative to the palm is appended to `frames` (as phase `index`).
+// motion relative to the palm is appended to `frames` (as phase `index`); with `moments`, the
+// strip's moments of the phase (after the phase's results are fixed, a fall runs on unjudged
+// for p.strip_after_fall_s).
 void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
-              double* squeeze, int index, std::vector<ShakeFrame>& frames) {
+              double* squeeze, int index, std::vector<ShakeFrame>& frames,
+              PhaseMoments* moments) {
   const bool exact = p.mode == ShakeMode::kExactMesh;
   const double dt = p.timestep_s;
   const double hold = ph.name == "oscillate" ? p.oscillation_s : p.duration_s;
@@ -404,28 +419,35 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   const Matrix3d R_HW = grasp.X_WH().linear().transpose();
   const long record_every =
       p.record_period_s > 0 ? std::max(1L, std::lround(p.record_period_s / dt)) : 0;
-  // the part's motion relative to the palm, the palm held at its grasped pose
+  // the part's motion relative to the palm, the palm held at its grasped pose, the mover at X
+  const auto part_motion = [&](const Isometry3d& X) {
+    return exact ? Isometry3d(X_WM0 * X.inverse(Eigen::Isometry))
+                 : Isometry3d(X * X_WM0.inverse(Eigen::Isometry));
+  };
   const auto record = [&](double t, const Vector3d& g) {
-    const Isometry3d X = w.BodyPose(mover);
     ShakeFrame f;
     f.t_s = t;
     f.phase = index;
-    f.D_W = exact ? Isometry3d(X_WM0 * X.inverse(Eigen::Isometry))
-                  : Isometry3d(X * X_WM0.inverse(Eigen::Isometry));
+    f.D_W = part_motion(w.BodyPose(mover));
     f.gravity_W = g;
     frames.push_back(f);
   };
   if (record_every) record(timeline, Vector3d::Zero());
-  double worst = -1;
-  RestWatch rest(p, ph, settle_steps, steps);
-  for (long s = 1; s <= steps; ++s) {
+  // after step s: the field it ran under, the mover's pose, the part's slip and turn
+  struct Motion {
+    Vector3d g, d_H;
+    Isometry3d X;
+    double slip, angle;
+    bool finite;
+  };
+  const auto advance = [&](long s) {
+    Motion m;
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
-    const Vector3d g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold)
-                                        : Vector3d::Zero();
+    m.g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold) : Vector3d::Zero();
     const Isometry3d X_WM = w.BodyPose(mover);
     if (exact) {
       // the hand feels the reversed field, turned with the palm so that it stays fixed in it
-      const Vector3d a = -(X_WM.linear() * X_WM0.linear().transpose()) * g;
+      const Vector3d a = -(X_WM.linear() * X_WM0.linear().transpose()) * m.g;
       // and acts at the part's centre of mass: the bones' share of the field, which acts at
       // their own centres, is balanced by a torque on the palm
       Vector3d tau = Vector3d::Zero();
@@ -436,42 +458,59 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       }
       w.SetBodyTorque(rig.palm, tau);
     } else {
-      w.SetBodyAcceleration(rig.part, g);
+      w.SetBodyAcceleration(rig.part, m.g);
     }
     w.Step();
     // the part's pose relative to the palm, measured from the grasped one
-    const Isometry3d X = w.BodyPose(mover);
-    Vector3d d_H;
-    double angle;
+    m.X = w.BodyPose(mover);
     if (exact) {
-      const Isometry3d T = X.inverse(Eigen::Isometry) * X_WM0;  // part frame in today's palm
-      d_H = R_HW * X_WM0.linear() * T.translation();
-      angle = Eigen::AngleAxisd(T.linear()).angle();
+      const Isometry3d T = m.X.inverse(Eigen::Isometry) * X_WM0;  // part frame in today's palm
+      m.d_H = R_HW * X_WM0.linear() * T.translation();
+      m.angle = Eigen::AngleAxisd(T.linear()).angle();
     } else {
-      d_H = R_HW * (X.translation() - X_WM0.translation());
-      angle = Eigen::AngleAxisd(X_WM0.linear().transpose() * X.linear()).angle();
+      m.d_H = R_HW * (m.X.translation() - X_WM0.translation());
+      m.angle = Eigen::AngleAxisd(X_WM0.linear().transpose() * m.X.linear()).angle();
     }
-    const double slip = d_H.norm();
-    const bool finite = std::isfinite(slip) && std::isfinite(angle);
+    m.slip = m.d_H.norm();
+    m.finite = std::isfinite(m.slip) && std::isfinite(m.angle);
+    return m;
+  };
+  const auto moment = [&](const char* label, long s, const Motion& m) {
+    return ShakeMoment{label, timeline + s * dt, ph.name, part_motion(m.X), m.slip, m.angle};
+  };
+  if (moments) {
+    moments->start = ShakeMoment{"start", timeline, ph.name, Isometry3d::Identity(), 0, 0};
+    moments->worst = moments->end = moments->start;
+  }
+  double worst = -1;
+  long last = 0;  // the last step run
+  RestWatch rest(p, ph, settle_steps, steps);
+  for (long s = 1; s <= steps; ++s) {
+    const Motion m = advance(s);
+    last = s;
+    const double slip = m.slip, angle = m.angle;
+    const bool finite = m.finite;
     ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
     ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);
     const double badness = finite ? std::max(slip / p.slip_m, angle / p.slip_angle_rad) : INFINITY;
     if (badness > worst) {
       worst = badness;
       ph.worst_s = timeline + s * dt;
-      if (finite && slip > 0) ph.slip_direction_H = d_H / slip;
+      if (finite && slip > 0) ph.slip_direction_H = m.d_H / slip;
+      if (moments && finite) moments->worst = moment("worst", s, m);
     }
+    if (moments && finite) moments->end = moment("end", s, m);
     const bool fell = !finite || slip > p.slip_m || angle > p.slip_angle_rad;
     if (record_every && finite && (s % record_every == 0 || s == steps || fell))
-      record(timeline + s * dt, g);
+      record(timeline + s * dt, m.g);
     if (fell) {
       ph.fell_at_s = timeline + s * dt;
       ph.fell_while_squeezing = s <= settle_steps;
       ph.fell_by_rotation = finite && slip <= p.slip_m;
       break;
     }
-    if (finite && rest.AtRest(s, X, ph.slip_m, ph.slip_angle_rad)) {
-      if (record_every && s % record_every != 0) record(timeline + s * dt, g);
+    if (finite && rest.AtRest(s, m.X, ph.slip_m, ph.slip_angle_rad)) {
+      if (record_every && s % record_every != 0) record(timeline + s * dt, m.g);
       break;
     }
   }
@@ -484,6 +523,15 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       const std::pair<int, int> key(std::min(body, rig.part), std::max(body, rig.part));
       if (std::binary_search(pairs.begin(), pairs.end(), key)) ++ph.contacts_touching_at_end;
     }
+  // the strip's run-on after a fall: where the part goes (the phase's results are fixed)
+  if (!moments || !ph.fell_at_s || moments->end.t_s != *ph.fell_at_s) return;
+  const long run_on = std::lround(p.strip_after_fall_s / dt);
+  for (long s = last + 1; s <= last + run_on; ++s) {
+    const Motion m = advance(s);
+    if (!m.finite) break;
+    moments->after_fall = moment("after fall", s, m);
+    if (std::max(m.slip / p.slip_m, m.angle / p.slip_angle_rad) > kAfterFallLimits) break;
+  }
 }
 
 // "palm -y": the palm axis nearest to a unit direction in the palm frame.
@@ -499,6 +547,11 @@ std::string Fixed(double v, int digits) {
   return s.str();
 }
 
+// How near a phase came to the limits: its largest slip or turn over its limit.
+double PhaseScore(const ShakePhase& ph, const ShakeParams& p) {
+  return std::max(ph.slip_m / p.slip_m, ph.slip_angle_rad / p.slip_angle_rad);
+}
+
 // The outcome and its one-line verdict from the phases.
 ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams& p) {
   ShakeOutcome o;
@@ -508,10 +561,7 @@ ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams&
     o.slip_m = std::max(o.slip_m, ph.slip_m);
     o.slip_angle_rad = std::max(o.slip_angle_rad, ph.slip_angle_rad);
     if (ph.fell_at_s && !failed) failed = &ph;
-    const auto score = [&](const ShakePhase& q) {
-      return std::max(q.slip_m / p.slip_m, q.slip_angle_rad / p.slip_angle_rad);
-    };
-    if (score(ph) > score(*worst)) worst = &ph;
+    if (PhaseScore(ph, p) > PhaseScore(*worst, p)) worst = &ph;
   }
   o.passed = failed == nullptr;
   const ShakePhase& shown = failed ? *failed : *worst;
@@ -542,22 +592,48 @@ ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams&
   return o;
 }
 
+// The strip's three moments from every phase's (see ShakeOutcome::strip_frames): held, the
+// test's start, the largest slip of the worst phase (as Summarise picks it) and the test's end;
+// failed, the failing trial's start, its fall and the part after the fall (the fall again when
+// the run-on gave nothing).
+std::vector<ShakeMoment> StripMoments(const std::vector<ShakePhase>& phases,
+                                      const std::vector<PhaseMoments>& moments,
+                                      const ShakeParams& p) {
+  std::size_t failed = phases.size(), worst = 0;
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    if (phases[i].fell_at_s && failed == phases.size()) failed = i;
+    if (PhaseScore(phases[i], p) > PhaseScore(phases[worst], p)) worst = i;
+  }
+  std::vector<ShakeMoment> out;
+  if (failed < phases.size()) {
+    const PhaseMoments& m = moments[failed];
+    out = {m.start, m.worst, m.after_fall.value_or(m.worst)};
+    out[1].label = "fell";
+  } else {
+    out = {moments.front().start, moments[worst].worst, moments.back().end};
+  }
+  return out;
+}
+
 ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
                           const ShakeParams& params) {
   ShakeReport report;
   report.phases = MakePhases(grasp.X_WH(), params);
+  std::vector<PhaseMoments> moments(params.record_strip ? report.phases.size() : 0);
   double timeline = 0, offset = 0, squeeze = 0;
   for (std::size_t i = 0; i < report.phases.size(); ++i) {
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
     RunPhase(grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
-             i == 0 ? &squeeze : nullptr, static_cast<int>(i), report.trajectory);
+             i == 0 ? &squeeze : nullptr, static_cast<int>(i), report.trajectory,
+             params.record_strip ? &moments[i] : nullptr);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
                  std::max(1L, std::lround(hold / params.timestep_s))) *
                 params.timestep_s;
   }
   report.outcome = Summarise(report.phases, params);
+  if (params.record_strip) report.outcome.strip_frames = StripMoments(report.phases, moments, params);
   report.outcome.contacts_planned = grasp.contact_link_count;
   report.outcome.max_contact_offset_m = offset;
   report.outcome.squeeze_n = squeeze;

@@ -111,6 +111,12 @@ struct ShakeParams {
   /// > 0: record the part's motion relative to the palm about every this many seconds of the
   /// timeline (ShakeReport::trajectory, for replaying the test); 0: record nothing.
   double record_period_s = 0;
+  /// true: record the three moments of the strip picture into ShakeOutcome::strip_frames (only
+  /// those: a few poses per phase). A failing trial then runs on, unjudged, for
+  /// strip_after_fall_s after its fall (or until the part is 5 times the limits away) for the
+  /// strip's last picture; the outcome is bitwise the same as without recording.
+  bool record_strip = false;
+  double strip_after_fall_s = 0.1;
   /// Bullet's own, slower collision algorithms (sim::DynamicsParams::reference_collision): the
   /// implementation before issue 11's speed-up, for the side-by-side benchmark.
   bool reference_collision = false;

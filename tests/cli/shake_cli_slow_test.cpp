@@ -1,5 +1,6 @@
 // graspsim shake: runs on a real plan's grasps.json, prints the table, writes the outcomes back
-// (the rest of the file unchanged), and rejects bad input with exit code 2.
+// (the rest of the file unchanged) and a strip picture of each shaken grasp beside it, and
+// rejects bad input with exit code 2.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -61,6 +62,12 @@ TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
       EXPECT_GE(a["shake"]["slip_m"].get<double>(), 0);
       // a failed grasp says when it fell, a passed one does not
       EXPECT_EQ(a["shake"]["passed"].get<bool>(), a["shake"]["time_to_fall_s"].is_null());
+      // its strip beside grasps.json, named in the outcome, printed
+      const std::string strip = a["shake"]["strip"].get<std::string>();
+      EXPECT_EQ(strip.rfind("shake_", 0), 0u) << strip;
+      EXPECT_TRUE(fs::exists(dir / strip)) << strip;
+      EXPECT_NE(shake.out.find((dir / strip).string()), std::string::npos) << shake.out;
+      EXPECT_EQ(a["shake"]["strip_frames"].size(), 3u);
     }
     a.erase("shake");
     b.erase("shake");

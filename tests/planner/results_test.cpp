@@ -137,6 +137,15 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   fell.collision_shape = "exact mesh";
   fell.squeeze_n = 8.25;
   fell.worst_time_s = 1.31;
+  fell.strip = "shake_01_id0.png";
+  ShakeMoment fall;
+  fall.label = "fell";
+  fall.t_s = 1.31;
+  fall.phase = "-y";
+  fall.D_W = Eigen::Translation3d(0, -0.011, 0) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX());
+  fall.slip_m = 0.011;
+  fall.slip_angle_rad = 0.05;
+  fell.strip_frames = {ShakeMoment{"start", 1.1, "-y", Eigen::Isometry3d::Identity(), 0, 0}, fall};
   grasps[0].shake = fell;
   grasps[1].volume_computed = false;
   grasps[0].group = 3;
@@ -174,6 +183,27 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   EXPECT_EQ(f.collision_shape, "exact mesh");
   EXPECT_EQ(f.squeeze_n, 8.25);
   EXPECT_EQ(f.worst_time_s, 1.31);
+  // the strip's name and moments too; a grasp shaken without a strip has neither
+  EXPECT_EQ(f.strip, "shake_01_id0.png");
+  ASSERT_EQ(f.strip_frames.size(), 2u);
+  EXPECT_EQ(f.strip_frames[1].label, "fell");
+  EXPECT_EQ(f.strip_frames[1].t_s, 1.31);
+  EXPECT_EQ(f.strip_frames[1].phase, "-y");
+  EXPECT_EQ(f.strip_frames[1].slip_m, 0.011);
+  EXPECT_EQ(f.strip_frames[1].slip_angle_rad, 0.05);
+  EXPECT_TRUE(f.strip_frames[1].D_W.isApprox(fall.D_W, 1e-12));
+  EXPECT_EQ(back[1].shake->strip, "");
+  EXPECT_TRUE(back[1].shake->strip_frames.empty());
+  const std::string t_s = "\"t_s\":1.1}";  // keys in order: t_s is the last
+  ASSERT_NE(text.find(t_s), std::string::npos);
+  const std::string bad = std::string(text).replace(text.find(t_s), t_s.size(), "\"t_s\":\"x\"}");
+  try {
+    ParseGraspsJson(bad, "grasps.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasps[0].shake.strip_frames[0].t_s"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(GraspsJson, ReScoringAGraspFromTheFileGivesTheSameEpsilon) {

@@ -14,9 +14,15 @@
 #include <iostream>
 #include <thread>
 
+#include "planner/render/shake_strip.h"
 #include "planner/results.h"
+#include "planner/shake/shake.h"
 #include "sim/atomic_file.h"
 #include "sim/error.h"
+#include "sim/image.h"
+#include "tests/planner/render/strip_pictures.h"
+#include "tests/planner/shake/pad_hand.h"
+#include "tests/planner/shake/same_outcome.h"
 
 namespace graspsim::app {
 namespace {
@@ -182,6 +188,107 @@ TEST(WritePlanFiles, TakesAtMost1100BytesPerUsableHumanHandGraspAndReadsBackToTh
     EXPECT_EQ(back[i].epsilon, a.epsilon) << i;
   }
   EXPECT_EQ(planner::WithShakeOutcomes(text, path, {}), text);
+}
+
+TEST(ShakeStrip, AGraspWithOpenedFingersGetsThreeDistinctPicturesOfItsFall) {
+  // the two-pad hand's grasp of a 40 mm box with both pads opened 12 mm off its faces
+  planner::GraspResult g = planner::PadGrasp();
+  g.joints << -0.3, 0.3;
+  planner::ShakePart part;
+  part.mesh = planner::Box(0.02);
+  part.mass = 0.2;
+  planner::ShakeParams params;
+  params.mode = planner::ShakeMode::kExactMesh;
+  params.timestep_s = 1.0 / 240;
+  params.duration_s = 0.3;
+  params.oscillation_s = 0;
+  params.record_strip = true;
+  g.shake = planner::ShakeTestReport(planner::PadHand(), g, part, params).outcome;
+  ASSERT_FALSE(g.shake->passed);
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_strip_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::vector<planner::GraspResult> grasps = {g};
+  planner::PlanRequest request;
+  request.part_mesh_P = part.mesh;
+  planner::ShakeStripSettings settings;
+  settings.width = 160;
+  settings.height = 120;
+  settings.supersample = 1;
+  const std::vector<std::string> written = planner::WriteShakeStrips(
+      dir.string(), request, planner::PadHand(), grasps, {0}, -Eigen::Vector3d::UnitZ(), settings);
+  ASSERT_EQ(written.size(), 1u);
+  const sim::Image strip = sim::ReadPng(written[0]);
+  fs::remove_all(dir);
+  EXPECT_EQ(grasps[0].shake->strip, "shake_01_id7.png");
+  EXPECT_EQ(strip.width(), 3 * (160 + 8) + 8);
+  EXPECT_EQ(strip.height(), 8 + 120 + 24 + 8);
+  // start, fall, after the fall (the box on the far pad): the same hand and camera, the box
+  // moved 11 and 12 mm in the last two
+  const sim::Image start = planner::Picture(strip, 0, 160, 120);
+  EXPECT_GT(planner::DifferingPixels(start, planner::Picture(strip, 1, 160, 120)), 50);
+  EXPECT_GT(planner::DifferingPixels(start, planner::Picture(strip, 2, 160, 120)), 50);
+  const std::vector<planner::ShakeMoment>& m = grasps[0].shake->strip_frames;
+  EXPECT_LT(m[0].t_s, m[1].t_s);
+  EXPECT_LT(m[1].t_s, m[2].t_s);
+}
+
+TEST(ShakeGrasps, RecordsTheStripsMomentsWithoutChangingAnyOutcomeBitForBit) {
+  // the shipped cylinder's two best grasps (hull mode, short trials): the CLI's shake, which
+  // records the strip, against the one-grasp report, which does not
+  planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
+  scene.planner.grasps = 40;
+  scene.shake.params.duration_s = 0.1;
+  scene.shake.params.oscillation_s = 0.2;
+  const SceneMeshes meshes = PrepareSceneMeshes(scene);
+  PlannedScene plan = PlanScene(scene, meshes);
+  const std::vector<int> shaken =
+      ShakeGrasps(scene, meshes, plan.hand, plan.request.X_WP, plan.result.grasps, 2, 1);
+  ASSERT_EQ(shaken.size(), 2u);
+  for (int i : shaken) {
+    const planner::ShakeOutcome& recorded = *plan.result.grasps[i].shake;
+    EXPECT_EQ(recorded.strip_frames.size(), 3u);
+    planner::GraspResult g = plan.result.grasps[i];
+    g.shake.reset();
+    const planner::ShakeReport quiet =
+        ShakeGraspReport(scene, meshes, plan.hand, plan.request.X_WP, g, 0);
+    EXPECT_TRUE(quiet.outcome.strip_frames.empty());
+    planner::ExpectBitwiseSameOutcome(recorded, quiet.outcome);
+  }
+}
+
+TEST(WritePlanFiles, WritesAShakeStripOfEveryShakenGraspAndNamesItInGraspsJson) {
+  planner::SceneSpec scene = planner::LoadScene(kScenes + "cylinder.yaml");
+  scene.planner.grasps = 40;
+  scene.shake.enabled = true;
+  scene.shake.top = 2;
+  scene.shake.params.duration_s = 0.05;
+  scene.shake.params.oscillation_s = 0;
+  scene.output.top = 2;
+  scene.output.csv = false;
+  scene.render.width = 160;
+  scene.render.height = 120;
+  scene.render.supersample = 1;
+  const PlannedScene plan = PlanScene(scene, PrepareSceneMeshes(scene));
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_strips_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::vector<std::string> written = WritePlanFiles(plan, dir.string());
+  const std::vector<planner::GraspResult> back =
+      planner::ParseGraspsJson(sim::ReadWholeFile(written.front()), written.front());
+  int strips = 0;
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    if (!back[i].shake) continue;
+    const std::string name = planner::ShakeStripName(static_cast<int>(i) + 1, back[i].id);
+    EXPECT_EQ(back[i].shake->strip, name) << i;
+    ASSERT_EQ(back[i].shake->strip_frames.size(), 3u) << i;
+    EXPECT_EQ(back[i].shake->strip_frames[0].label, "start");
+    // half the scene's render size per picture
+    EXPECT_EQ(sim::ReadPng((dir / name).string()).width(), 3 * (80 + 8) + 8) << i;
+    EXPECT_THAT(written, ::testing::Contains((dir / name).string()));
+    ++strips;
+  }
+  EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));
+  fs::remove_all(dir);
+  EXPECT_EQ(strips, 2);
 }
 
 TEST(OutputDir, IsTheGivenFolderElseTheScenesElseOutSlashName) {

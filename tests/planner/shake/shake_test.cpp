@@ -11,68 +11,12 @@
 #include <string>
 
 #include "hand/hand_model.h"
+#include "tests/planner/shake/pad_hand.h"
+#include "tests/planner/shake/same_outcome.h"
 #include "sim/error.h"
 
 namespace graspsim::planner {
 namespace {
-
-// Palm below the box (15 mm gap); two fingers hinged on the palm 40 mm below the box centre,
-// each an arm ending in a capsule pad (radius 8 mm, along y) that touches the faces x = -20 mm
-// and x = +20 mm of a 40 mm box centred on the origin. Turning a finger about y swings its pad
-// along x: the joint presses the pad with its torque / 40 mm.
-const char* kPadHand = R"(name: pads
-units: mm
-links:
-  - name: palm
-    finger: palm
-    shapes:
-      - rss: {radius: 5, half_x: 30, half_y: 10}
-        position: [0, 0, -40]
-  - name: left
-    finger: left
-    parent: palm
-    joint:
-      name: left_joint
-      position: [-28, 0, -40]
-      dofs:
-        - {name: left_q, axis: [0, 1, 0], limits_deg: [-30, 30]}
-    shapes:
-      - capsule: {radius: 8, from: [0, -10, 40], to: [0, 10, 40]}
-  - name: right
-    finger: right
-    parent: palm
-    joint:
-      name: right_joint
-      position: [28, 0, -40]
-      dofs:
-        - {name: right_q, axis: [0, 1, 0], limits_deg: [-30, 30]}
-    shapes:
-      - capsule: {radius: 8, from: [0, -10, 40], to: [0, 10, 40]}
-)";
-
-sim::TriangleMesh Box(double h) {
-  sim::TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back(i & 1 ? h : -h, i & 2 ? h : -h, i & 4 ? h : -h);
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
-GraspResult PadGrasp() {
-  GraspResult g;
-  g.id = 7;
-  g.joints = Eigen::VectorXd::Zero(2);
-  Contact a, b;
-  a.p_W = {-0.02, 0, 0};
-  a.n_W = {1, 0, 0};
-  a.link = "left";
-  b.p_W = {0.02, 0, 0};
-  b.n_W = {-1, 0, 0};
-  b.link = "right";
-  g.contacts = {a, b};
-  return g;
-}
 
 ShakePart BoxPart(double mass) {
   ShakePart p;
@@ -89,11 +33,6 @@ ShakeParams FastParams(double mu) {
   p.duration_s = 0.3;
   p.oscillation_s = 0.5;
   return p;
-}
-
-const hand::HandModel& PadHand() {
-  static const hand::HandModel hand = hand::ParseHand(kPadHand, "pads.yaml");
-  return hand;
 }
 
 TEST(ShakeTest, BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections) {
@@ -187,12 +126,84 @@ TEST(ShakeTest, RecordsThePartsMotionRelativeToThePalmWithoutChangingTheOutcome)
   EXPECT_LE(b.trajectory.size(), timeline / recorded.record_period_s + 2 * b.phases.size());
 }
 
-TEST(ShakeTest, GraspWhoseFingersAreOpenedFalls) {
-  // the planned grasp with both joints opened by 0.3 rad: the pads stand 12 mm off the faces
+GraspResult OpenedPadGrasp() {
   GraspResult g = PadGrasp();
-  g.joints << -0.3, 0.3;
+  g.joints << -0.3, 0.3;  // both pads 12 mm off the faces
+  return g;
+}
+
+TEST(ShakeTest, RecordingTheStripsMomentsLeavesEveryOutcomeBitwiseTheSame) {
+  for (ShakeMode mode : {ShakeMode::kExactMesh, ShakeMode::kConvexHull}) {
+    ShakeParams quiet = FastParams(0.8);
+    quiet.mode = mode;
+    ShakeParams recorded = quiet;
+    recorded.record_strip = true;
+    for (const GraspResult& g : {PadGrasp(), OpenedPadGrasp()}) {
+      const ShakeReport a = ShakeTestReport(PadHand(), g, BoxPart(0.2), quiet);
+      const ShakeReport b = ShakeTestReport(PadHand(), g, BoxPart(0.2), recorded);
+      ExpectBitwiseSameOutcome(a.outcome, b.outcome);
+      ASSERT_EQ(a.phases.size(), b.phases.size());
+      for (std::size_t i = 0; i < a.phases.size(); ++i) {
+        EXPECT_EQ(a.phases[i].slip_m, b.phases[i].slip_m) << i;
+        EXPECT_EQ(a.phases[i].fell_at_s, b.phases[i].fell_at_s) << i;
+        EXPECT_EQ(a.phases[i].contacts_touching_at_end, b.phases[i].contacts_touching_at_end) << i;
+      }
+      EXPECT_TRUE(a.outcome.strip_frames.empty());
+      EXPECT_EQ(b.outcome.strip_frames.size(), 3u);
+      EXPECT_TRUE(b.trajectory.empty());  // only the three moments are kept
+    }
+  }
+}
+
+TEST(ShakeTest, StripOfAHeldGraspIsTheStartTheLargestSlipAndTheEndOfTheTest) {
+  ShakeParams p = FastParams(0.8);
+  p.record_strip = true;
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  ASSERT_TRUE(r.outcome.passed) << r.outcome.verdict;
+  const std::vector<ShakeMoment>& m = r.outcome.strip_frames;
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m[0].label, "start");
+  EXPECT_EQ(m[0].t_s, 0.0);
+  EXPECT_EQ(m[0].phase, "+x");
+  EXPECT_TRUE(m[0].D_W.isApprox(Eigen::Isometry3d::Identity(), 1e-15));
+  EXPECT_EQ(m[1].label, "worst");
+  EXPECT_EQ(m[1].t_s, r.outcome.worst_time_s);
+  // the largest slip or turn of the test, whichever is nearer its limit
+  EXPECT_TRUE(m[1].slip_m == r.outcome.slip_m || m[1].slip_angle_rad == r.outcome.slip_angle_rad);
+  EXPECT_NEAR(m[1].D_W.translation().norm(), m[1].slip_m, 1e-12);  // the palm is the world here
+  EXPECT_EQ(m[2].label, "end");
+  EXPECT_EQ(m[2].phase, "oscillate");
+  EXPECT_NEAR(m[2].t_s, r.phases.back().start_s + p.settle_s + p.oscillation_s, 1e-9);
+}
+
+TEST(ShakeTest, StripOfAFailedGraspIsItsFailingTrialsStartItsFallAndThePartAfterIt) {
+  ShakeParams p = FastParams(0.8);
+  p.record_strip = true;
+  const ShakeReport r = ShakeTestReport(PadHand(), OpenedPadGrasp(), BoxPart(0.2), p);
+  ASSERT_FALSE(r.outcome.passed);
+  ASSERT_TRUE(r.outcome.time_to_fall_s);
+  const std::vector<ShakeMoment>& m = r.outcome.strip_frames;
+  ASSERT_EQ(m.size(), 3u);
+  const ShakePhase& failed = r.phases[0];  // +x: nothing holds the box that way
+  EXPECT_EQ(m[0].label, "start");
+  EXPECT_EQ(m[0].phase, r.outcome.failed_phase);
+  EXPECT_EQ(m[0].t_s, failed.start_s);
+  EXPECT_EQ(m[1].label, "fell");
+  EXPECT_EQ(m[1].t_s, *r.outcome.time_to_fall_s);
+  EXPECT_GT(m[1].slip_m, p.slip_m);
+  // run on unjudged for strip_after_fall_s: the box has fallen along palm +x onto the far pad,
+  // which stood 12 mm off its face
+  EXPECT_EQ(m[2].label, "after fall");
+  EXPECT_NEAR(m[2].t_s, m[1].t_s + p.strip_after_fall_s, 1e-9);
+  EXPECT_GE(m[2].slip_m, m[1].slip_m);
+  EXPECT_NEAR(m[2].D_W.translation().x(), 0.012, 0.001);
+  EXPECT_GT(m[2].D_W.translation().x(), m[1].D_W.translation().x());
+}
+
+TEST(ShakeTest, GraspWhoseFingersAreOpenedFalls) {
+  // the planned grasp with both joints opened by 0.3 rad
   const ShakeParams p = FastParams(0.8);
-  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), p);
+  const ShakeReport r = ShakeTestReport(PadHand(), OpenedPadGrasp(), BoxPart(0.2), p);
   EXPECT_FALSE(r.outcome.passed);
   ASSERT_TRUE(r.outcome.time_to_fall_s);
   // the first direction the palm cannot carry (+x: away from the pads' gap, nothing there)
