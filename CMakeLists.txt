@@ -9,7 +9,7 @@ option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 # the sanitizer tree runs only the fast tests (ctest -LE slow): it need not build the slow ones
 option(GRASPSIM_SLOW_TESTS "Build the tests labelled slow (whole plans, the browser page, Slurm)" ON)
-option(GRASPSIM_UNITY_BUILD "Compile the test programs' files a few at a time as one unit" ON)
+option(GRASPSIM_UNITY_BUILD "Compile the libraries' and test programs' files a few at a time as one unit" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # GRASPSIM_FUZZ=ON (clang only) builds tests/fuzz's libFuzzer targets, with every library
 # instrumented for libFuzzer, ASan and UBSan. scripts/build asan turns it on with clang, so one
@@ -120,6 +120,27 @@ add_subdirectory(planner)
 # once per file, in the clang trees (sanitizers): parsing is a large part of a file's compile time
 # (plan.cpp: 5.2 s of 8.6 s). Not with g++ 12: behind a precompiled header it reports false
 # -Warray-bounds errors inside std::string (mesh_report.cpp, app/render.cpp), which -Werror fails.
+# Each library (and the CLI) compiles its files a few at a time as one unit (CMake's unity
+# build): the same headers are then parsed once per batch, not once per file. Files whose
+# file-local helpers share a name with another file's of the same library compile alone.
+set(GRASPSIM_UNITY_SKIP_LIBS
+  planner/app/color.cpp planner/scene/scene_writer.cpp planner/scene/study.cpp
+  sim/mesh_precheck.cpp sim/shape_tessellation.cpp)
+foreach(f ${GRASPSIM_UNITY_SKIP_LIBS})
+  get_filename_component(d ${f} DIRECTORY)
+  set_source_files_properties(${f} DIRECTORY ${d} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
+# g++'s -Wsubobject-linkage flags a class with a member of a file-local type when the file is
+# #included, which in a unity batch every file is: no ODR hazard there (one unit, one class).
+if(GRASPSIM_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(GRASPSIM_UNITY_OPTIONS -Wno-subobject-linkage)
+endif()
+foreach(lib graspsim_sim graspsim_hand graspsim_planner graspsim_quality graspsim_shake
+            graspsim_render graspsim_scene graspsim_app graspsim_serve graspsim)
+  set_target_properties(${lib} PROPERTIES UNITY_BUILD ${GRASPSIM_UNITY_BUILD}
+    UNITY_BUILD_BATCH_SIZE 6)
+  target_compile_options(${lib} PRIVATE ${GRASPSIM_UNITY_OPTIONS})
+endforeach()
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   foreach(lib graspsim_sim graspsim_hand graspsim_planner graspsim_quality graspsim_shake
               graspsim_render graspsim_scene graspsim_app graspsim_serve)

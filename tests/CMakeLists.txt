@@ -8,7 +8,7 @@ set(GRASPSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
 target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
 # every test program inherits the glue level (the precompiled header must share its flags)
-target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS})
+target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS} ${GRASPSIM_UNITY_OPTIONS})
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})

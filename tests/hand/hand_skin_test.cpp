@@ -10,6 +10,7 @@
 #include "hand/kinematics.h"
 #include "sim/error.h"
 #include "sim/mesh_topology.h"
+#include "sim/sanitizers.h"
 #include "tests/hand/skin_test_support.h"
 
 namespace graspsim::hand {
@@ -43,9 +44,12 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
   const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
   const std::vector<Vector3d> points = ShapeSurfacePoints(hand, SomePalmPose(), q);
   ASSERT_GT(points.size(), 200u);
-  int outside = 0;
-  for (const Vector3d& p : points) outside += !Inside(skin, p);
-  EXPECT_EQ(outside, 0) << "of " << points.size() << " points";
+  // every point in Release; every 4th under the sanitizers (41 s under ASan for all of them),
+  // which check memory, not the geometry
+  const std::size_t stride = GRASPSIM_SANITIZED ? 4 : 1;
+  int outside = 0, checked = 0;
+  for (std::size_t i = 0; i < points.size(); i += stride, ++checked) outside += !Inside(skin, points[i]);
+  EXPECT_EQ(outside, 0) << "of " << checked << " points";
 }
 
 TEST(HandSkin, LiesWithinTheBlendOfTheLinkShapes) {
