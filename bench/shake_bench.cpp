@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -18,8 +19,12 @@
 
 #include "hand/hand_model.h"
 #include "planner/app/app.h"
+#include "planner/approach.h"
 #include "planner/plan.h"
+#include "planner/render/shake_strip.h"
 #include "planner/shake/shake.h"
+#include "sim/image.h"
+#include "sim/renderer.h"
 #include "tests/planner/shake/concave_parts.h"
 #include "tests/planner/test_meshes.h"
 
@@ -130,7 +135,9 @@ struct StudyCase {
   ShakeParams params;
 };
 
-std::vector<StudyCase> StudyCases(const std::string& only) {
+// only: the cases whose name contains it; grip_override: the generated parts' grip instead of
+// their own (empty: their own)
+std::vector<StudyCase> StudyCases(const std::string& only, const std::string& grip_override) {
   namespace t = graspsim::planner::testing;
   namespace app = graspsim::app;
   std::vector<StudyCase> cases;
@@ -163,11 +170,14 @@ std::vector<StudyCase> StudyCases(const std::string& only) {
       {"mug, fist round the handle", t::Mug(), "Closed Hand", {0.08, 0, 0.05}, Eigen::Vector3d(-1, 0, 0), 0.3},
       {"L-bracket corner", t::LBracket(), "Spherical Grip", {0, 0.03, 0.03}, Eigen::Vector3d(0, -1, -1), 0.2},
       {"T handle", t::THandle(), "Cylindrical Power Grip", {0.02, 0, 0.13}, {}, 0.2},
+      {"torus ring", t::Ring(), "Cylindrical Power Grip", {0.045, 0, 0.01}, Eigen::Vector3d(0, 0, -1), 0.2},
+      {"shell rim", t::Shell(), "Diagonal Power Grip", {0.085, 0, 0.048}, Eigen::Vector3d(-1, 0, 0), 0.3},
   };
   for (const Generated& g : generated) {
     if (!want(g.name)) continue;
-    StudyCase c{std::string(g.name) + " (" + g.grip + ")", Hand(), {}, {}, {}};
-    c.request = t::ConcaveRequest(g.mesh, g.grip, g.point_W, g.direction_W, g.mass, 200);
+    const std::string grip = grip_override.empty() ? g.grip : grip_override;
+    StudyCase c{std::string(g.name) + " (" + grip + ")", Hand(), {}, {}, {}};
+    c.request = t::ConcaveRequest(g.mesh, grip, g.point_W, g.direction_W, g.mass, 200);
     c.part = graspsim::planner::ShakePartFromMesh(c.request.part_mesh_P, c.request.X_WP,
                                                   c.request.mass, c.request.p_PCm, 1000);
     cases.push_back(std::move(c));
@@ -186,17 +196,25 @@ std::string Flag(int argc, char** argv, const std::string& name, const std::stri
 // For each case: plan 200 samples, shake the best `top` usable grasps and `rejected` samples
 // rejected as not force closure with >= 3 contacts, and count how often "epsilon > 0" and
 // "passes" agree. One table row per case and mode; with --csv=FILE one line per grasp.
+// --modes=exact,hull picks the modes (default exact). --strips=DIR writes the shake strip
+// (planner/render/shake_strip.h) of the first --strips_per=N (default 2) disagreements of each
+// kind (force closure that fails, non-closure that passes) per case and mode into DIR as
+// <case>_<mode>_<fc|nfc>_<pass|fail>_id<id>.png (recording the strip's moments changes no outcome).
 int Agreement(int argc, char** argv) {
   const int top = std::stoi(Flag(argc, argv, "top", "50"));
   const int rejected = std::stoi(Flag(argc, argv, "rejected", "20"));
   const int threads = std::stoi(Flag(argc, argv, "threads", "1"));
   const std::string modes = Flag(argc, argv, "modes", "exact");
   const std::string csv_path = Flag(argc, argv, "csv", "");
+  const std::string strips_dir = Flag(argc, argv, "strips", "");
+  const int strips_per = std::stoi(Flag(argc, argv, "strips_per", "2"));
+  std::optional<graspsim::sim::Renderer> renderer;
+  if (!strips_dir.empty()) renderer.emplace(400, 300, 2);
   std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
   if (csv) std::fprintf(csv, "case,mode,id,epsilon,force_closure,contacts,passed,offset_mm,verdict\n");
   std::printf("| part (grip) | mode | FC | non-FC | FC+p | nFC+p | agree | max off | CPU s/grasp |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (StudyCase& c : StudyCases(Flag(argc, argv, "case", ""))) {
+  for (StudyCase& c : StudyCases(Flag(argc, argv, "case", ""), Flag(argc, argv, "grip", ""))) {
     c.request.settings.grasps = 200;
     c.request.settings.time_s.reset();
     c.request.settings.threads = threads;
@@ -205,6 +223,8 @@ int Agreement(int argc, char** argv) {
     std::fprintf(stderr, "%s: %d samples, %d force closure, %d usable%s%s\n", c.name.c_str(),
                  plan.summary.samples, plan.summary.force_closure, plan.summary.usable,
                  plan.summary.diagnosis.empty() ? "" : ": ", plan.summary.diagnosis.c_str());
+    for (const auto& [reason, count] : plan.summary.rejections)
+      std::fprintf(stderr, "  rejected %d: %s\n", count, reason.c_str());
     std::vector<GraspResult> chosen;
     int fc = 0, non = 0;
     for (const GraspResult& g : plan.grasps) {
@@ -232,20 +252,37 @@ int Agreement(int argc, char** argv) {
         p.reference_collision = true;
         p.stop_when_settled = false;
       }
+      p.record_strip = renderer.has_value();
       const std::clock_t t0 = std::clock();
       const auto reports = graspsim::planner::ShakeGrasps(c.hand, chosen, c.part, p, threads);
       const double cpu = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-      int fc_pass = 0, non_pass = 0;
+      int fc_pass = 0, non_pass = 0, fc_strips = 0, non_strips = 0;
       double offset = 0;
       for (std::size_t i = 0; i < chosen.size(); ++i) {
         const graspsim::planner::ShakeOutcome& o = reports[i].outcome;
         (chosen[i].force_closure ? fc_pass : non_pass) += o.passed;
         offset = std::max(offset, o.max_contact_offset_m);
         if (csv)
-          std::fprintf(csv, "%s,%s,%d,%.6g,%d,%zu,%d,%.3f,\"%s\"\n", c.name.c_str(), mode.c_str(),
+          std::fprintf(csv, "\"%s\",%s,%d,%.6g,%d,%zu,%d,%.3f,\"%s\"\n", c.name.c_str(), mode.c_str(),
                        chosen[i].id, chosen[i].epsilon, chosen[i].force_closure ? 1 : 0,
                        chosen[i].contacts.size(), o.passed ? 1 : 0, 1e3 * o.max_contact_offset_m,
                        o.verdict.c_str());
+        int& strips = chosen[i].force_closure ? fc_strips : non_strips;
+        if (renderer && chosen[i].force_closure != o.passed && strips < strips_per) {
+          ++strips;
+          GraspResult g = chosen[i];
+          g.shake = o;
+          std::string slug;
+          for (char ch : c.name.substr(0, c.name.find(" ("))) slug += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+          const std::string path = strips_dir + "/" + slug + "_" + mode +
+                                   (g.force_closure ? "_fc" : "_nfc") + (o.passed ? "_pass" : "_fail") +
+                                   "_id" + std::to_string(g.id) + ".png";
+          const Eigen::Vector3d approach_W = graspsim::planner::ResolveApproach(
+              c.request.approach, c.request.part_mesh_P, c.request.X_WP).d_W;
+          graspsim::sim::WritePng(
+              graspsim::planner::RenderShakeStrip(*renderer, c.request, c.hand, g, approach_W), path);
+          std::fprintf(stderr, "wrote %s: %s\n", path.c_str(), o.verdict.c_str());
+        }
       }
       const int agree = fc_pass + (non - non_pass);
       std::printf("| %s | %s | %d | %d | %d | %d | %.0f%% | %.2f mm | %.2f |\n", c.name.c_str(),
