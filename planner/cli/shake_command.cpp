@@ -1,5 +1,5 @@
-// graspsim shake GRASPS.json [--top N] [--scene SCENE]: the dynamic shake test of the best usable
-// grasps of a plan (app::ShakeGrasps); writes a strip picture of each beside GRASPS.json and the
+// graspsim shake GRASPS.json [--top N] [--scene SCENE] [--no-png]: the dynamic shake test of the
+// best usable grasps of a plan (app::ShakeGrasps); writes a strip picture of each beside GRASPS.json and the
 // outcomes back into it (atomically), leaving everything else in the file as it was; prints a table.
 
 #include <CLI/CLI.hpp>
@@ -19,11 +19,13 @@ struct ShakeOptions {
   std::string scene;
   std::optional<int> top;
   int threads = 0;
+  bool no_png = false;
 };
 
 void Run(const ShakeOptions& o) {
   app::PlanFile plan = app::ReadPlanFile(o.grasps, o.scene);
   if (o.threads > 0) plan.scene.planner.threads = o.threads;
+  if (o.no_png) plan.scene.output.png = false;
   const planner::SceneSpec& scene = plan.scene;
   const planner::ShakeParams& p = scene.shake.params;
   const int top = o.top ? *o.top : scene.shake.top;
@@ -73,6 +75,7 @@ void AddShakeCommand(CLI::App& app) {
   cmd->add_option("--scene", options->scene, "scene file (default: the one grasps.json records)");
   cmd->add_option("--threads", options->threads, "worker threads (default: the scene's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-png", options->no_png, "write no strip pictures (only the outcomes into grasps.json)");
   cmd->callback([options] { Run(*options); });
 }
 

@@ -77,6 +77,32 @@ TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
   fs::remove_all(dir);
 }
 
+TEST(ShakeCli, WithNoPngWritesTheOutcomesButNoStrip) {
+  const fs::path dir = fs::temp_directory_path() / "graspsim_shake_cli_nopng_test";
+  fs::remove_all(dir);
+  const std::string bin = GRASPSIM_BINARY;
+  const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/cylinder.yaml";
+  const Outcome plan = Shell(bin + " plan " + scene + " -o " + dir.string() +
+                             " --grasps 40 --point 0.035,0,0.09 -q --no-png");
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  const fs::path grasps = dir / "grasps.json";
+  const Outcome shake = Shell(bin + " shake " + grasps.string() + " --top 2 --no-png");
+  ASSERT_EQ(shake.code, 0) << shake.out;
+  EXPECT_EQ(shake.out.find("strip:"), std::string::npos) << shake.out;
+  const nlohmann::json after = nlohmann::json::parse(Read(grasps));
+  int shaken = 0;
+  for (const nlohmann::json& g : after["grasps"]) {
+    if (!g.contains("shake") || g["shake"].is_null()) continue;  // version 2 leaves out nulls
+    ++shaken;
+    EXPECT_TRUE(g["shake"]["passed"].is_boolean());
+    EXPECT_FALSE(g["shake"].contains("strip")) << g["shake"];
+  }
+  EXPECT_EQ(shaken, 2);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".png") << e.path();
+  fs::remove_all(dir);
+}
+
 TEST(ShakeCli, RejectsAFileThatIsNotJsonWithExitCode2) {
   const fs::path file = fs::temp_directory_path() / "graspsim_shake_bad.json";
   std::ofstream(file) << "{ not json";
