@@ -35,15 +35,23 @@ std::string Read(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
-  const fs::path dir = fs::temp_directory_path() / "graspsim_shake_cli_test";
+// Plans 40 samples of the shipped cylinder into a fresh folder `name` under the temp folder (no
+// pictures); returns the path of its grasps.json.
+fs::path PlanCylinder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
-  const std::string bin = GRASPSIM_BINARY;
   const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/cylinder.yaml";
-  const Outcome plan = Shell(bin + " plan " + scene + " -o " + dir.string() +
-                         " --grasps 40 --point 0.035,0,0.09 -q --no-png");
-  ASSERT_EQ(plan.code, 0) << plan.out;
-  const fs::path grasps = dir / "grasps.json";
+  const Outcome plan = Shell(std::string(GRASPSIM_BINARY) + " plan " + scene + " -o " +
+                             dir.string() + " --grasps 40 --point 0.035,0,0.09 -q --no-png");
+  EXPECT_EQ(plan.code, 0) << plan.out;
+  return dir / "grasps.json";
+}
+
+TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
+  const fs::path grasps = PlanCylinder("graspsim_shake_cli_test");
+  ASSERT_TRUE(fs::exists(grasps));
+  const fs::path dir = grasps.parent_path();
+  const std::string bin = GRASPSIM_BINARY;
   const nlohmann::json before = nlohmann::json::parse(Read(grasps));
 
   const Outcome shake = Shell(bin + " shake " + grasps.string() + " --top 2");
@@ -78,14 +86,10 @@ TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
 }
 
 TEST(ShakeCli, WithNoPngWritesTheOutcomesButNoStrip) {
-  const fs::path dir = fs::temp_directory_path() / "graspsim_shake_cli_nopng_test";
-  fs::remove_all(dir);
+  const fs::path grasps = PlanCylinder("graspsim_shake_cli_nopng_test");
+  ASSERT_TRUE(fs::exists(grasps));
+  const fs::path dir = grasps.parent_path();
   const std::string bin = GRASPSIM_BINARY;
-  const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/cylinder.yaml";
-  const Outcome plan = Shell(bin + " plan " + scene + " -o " + dir.string() +
-                             " --grasps 40 --point 0.035,0,0.09 -q --no-png");
-  ASSERT_EQ(plan.code, 0) << plan.out;
-  const fs::path grasps = dir / "grasps.json";
   const Outcome shake = Shell(bin + " shake " + grasps.string() + " --top 2 --no-png");
   ASSERT_EQ(shake.code, 0) << shake.out;
   EXPECT_EQ(shake.out.find("strip:"), std::string::npos) << shake.out;
