@@ -389,6 +389,11 @@ struct PhaseMoments {
 // The strip's run-on after a fall stops once the part is this many times the slip limits away.
 constexpr double kAfterFallLimits = 5;
 
+// How near a slip and a turn come to the limits: the larger of each over its limit (> 1: fell).
+double LimitRatio(double slip_m, double angle_rad, const ShakeParams& p) {
+  return std::max(slip_m / p.slip_m, angle_rad / p.slip_angle_rad);
+}
+
 // Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
 // `offset` is given, it receives the largest distance of a planned contact from the part's
 // collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
@@ -492,7 +497,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     const bool finite = m.finite;
     ph.slip_m = std::max(ph.slip_m, finite ? slip : INFINITY);
     ph.slip_angle_rad = std::max(ph.slip_angle_rad, finite ? angle : INFINITY);
-    const double badness = finite ? std::max(slip / p.slip_m, angle / p.slip_angle_rad) : INFINITY;
+    const double badness = finite ? LimitRatio(slip, angle, p) : INFINITY;
     if (badness > worst) {
       worst = badness;
       ph.worst_s = timeline + s * dt;
@@ -530,7 +535,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     const Motion m = advance(s);
     if (!m.finite) break;
     moments->after_fall = moment("after fall", s, m);
-    if (std::max(m.slip / p.slip_m, m.angle / p.slip_angle_rad) > kAfterFallLimits) break;
+    if (LimitRatio(m.slip, m.angle, p) > kAfterFallLimits) break;
   }
 }
 
@@ -547,9 +552,9 @@ std::string Fixed(double v, int digits) {
   return s.str();
 }
 
-// How near a phase came to the limits: its largest slip or turn over its limit.
+// How near a phase came to the limits (its largest slip and turn).
 double PhaseScore(const ShakePhase& ph, const ShakeParams& p) {
-  return std::max(ph.slip_m / p.slip_m, ph.slip_angle_rad / p.slip_angle_rad);
+  return LimitRatio(ph.slip_m, ph.slip_angle_rad, p);
 }
 
 // The outcome and its one-line verdict from the phases.
