@@ -63,7 +63,8 @@ Core ReadCore(const btCollisionShape& shape) {
 }
 
 // Bullet's triangle callback, skipping the triangles farther from the core than `cutoff` (set
-// for each pass by Begin).
+// for each pass by Begin). The tests run in the mesh's frame M (the core is placed there once
+// per pass), cheapest first; a rectangle's exact test runs in its own frame S.
 class CullingTriangleCallback : public btConvexTriangleCallback {
  public:
   using btConvexTriangleCallback::btConvexTriangleCallback;
@@ -74,55 +75,87 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
     core_ = ReadCore(*convex.getCollisionShape());
     if (core_.kind == Core::kNone) return;
     X_SM_ = ToEigen(convex.getWorldTransform().inverse() * mesh.getWorldTransform());
+    const Eigen::Isometry3d X_MS = X_SM_.inverse(Eigen::Isometry);
+    if (core_.kind == Core::kSegment) {
+      vertices_M_[0] = X_MS * core_.p0_S;
+      vertices_M_[1] = X_MS * core_.p1_S;
+      num_vertices_ = 2;
+    } else {
+      const double hx = core_.half_x, hy = core_.half_y;
+      vertices_M_[0] = X_MS * Vector3d(-hx, -hy, 0);
+      vertices_M_[1] = X_MS * Vector3d(hx, -hy, 0);
+      vertices_M_[2] = X_MS * Vector3d(hx, hy, 0);
+      vertices_M_[3] = X_MS * Vector3d(-hx, hy, 0);
+      num_vertices_ = 4;
+    }
     cutoff_ = core_.radius + mesh_margin + m_manifoldPtr->getContactBreakingThreshold() +
               kCullSlack_m;
   }
 
   void processTriangle(btVector3* triangle, int part, int index) override {
-    if (core_.kind != Core::kNone) {
-      const Vector3d a = X_SM_ * ToEigen(triangle[0]), b = X_SM_ * ToEigen(triangle[1]),
-                     c = X_SM_ * ToEigen(triangle[2]);
-      if (FarFromPlane(a, b, c)) return;
-      if (core_.kind == Core::kRectangle) {
-        // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
-        if ((a.z() > cutoff_ && b.z() > cutoff_ && c.z() > cutoff_) ||
-            (a.z() < -cutoff_ && b.z() < -cutoff_ && c.z() < -cutoff_))
-          return;
-        if (RectangleTriangleClosest(core_.half_x, core_.half_y, a, b, c).distance > cutoff_)
-          return;
-      } else if (SegmentTriangleClosest(core_.p0_S, core_.p1_S, a, b, c).distance > cutoff_) {
-        return;
-      }
-    }
+    if (core_.kind != Core::kNone && Culled(ToEigen(triangle[0]), ToEigen(triangle[1]),
+                                            ToEigen(triangle[2])))
+      return;
     btConvexTriangleCallback::processTriangle(triangle, part, index);
   }
 
  private:
+  // Whether triangle (a, b, c) (frame M) lies farther than the cutoff from the core.
+  bool Culled(const Vector3d& a, const Vector3d& b, const Vector3d& c) const {
+    // the centroid g bounds the triangle's distance from the core both ways: the triangle holds
+    // g (distance <= |g - core|) and lies within rho of it (distance >= |g - core| - rho), so
+    // only a triangle between the two bounds needs more
+    const Vector3d g = (a + b + c) / 3;
+    const double g_core = CoreDistance(g);
+    if (g_core <= cutoff_) return false;
+    const double rho2 =
+        std::max({(a - g).squaredNorm(), (b - g).squaredNorm(), (c - g).squaredNorm()});
+    if (g_core > cutoff_ && (g_core - cutoff_) * (g_core - cutoff_) > rho2) return true;
+    if (FarFromPlane(a, b, c)) return true;
+    if (core_.kind == Core::kSegment)
+      return SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c).distance > cutoff_;
+    const Vector3d a_S = X_SM_ * a, b_S = X_SM_ * b, c_S = X_SM_ * c;
+    // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
+    if ((a_S.z() > cutoff_ && b_S.z() > cutoff_ && c_S.z() > cutoff_) ||
+        (a_S.z() < -cutoff_ && b_S.z() < -cutoff_ && c_S.z() < -cutoff_))
+      return true;
+    return RectangleTriangleClosest(core_.half_x, core_.half_y, a_S, b_S, c_S).distance > cutoff_;
+  }
+
+  // Distance (m) of point x_M from the core.
+  double CoreDistance(const Vector3d& x_M) const {
+    if (core_.kind == Core::kRectangle) {
+      const Vector3d x = X_SM_ * x_M;
+      return Vector3d(std::max(std::abs(x.x()) - core_.half_x, 0.0),
+                      std::max(std::abs(x.y()) - core_.half_y, 0.0), x.z())
+          .norm();
+    }
+    const Vector3d d = vertices_M_[1] - vertices_M_[0];
+    const double dd = d.squaredNorm();
+    const double t = dd > 0 ? std::clamp((x_M - vertices_M_[0]).dot(d) / dd, 0.0, 1.0) : 0.0;
+    return (x_M - (vertices_M_[0] + t * d)).norm();
+  }
+
   // Whether every core vertex lies beyond the cutoff on one side of the triangle's plane (the
-  // plane holds the triangle, so the core is farther from it than that): a cheap first test.
+  // plane holds the triangle, so the core is farther from it than that).
   bool FarFromPlane(const Vector3d& a, const Vector3d& b, const Vector3d& c) const {
     const Vector3d n = (b - a).cross(c - a);
     const double len = n.norm();
     if (!(len > 0)) return false;
     const double reach = cutoff_ * len;  // distances scaled by |n|
-    const auto side = [&](const Vector3d& p) { return n.dot(p - a); };
-    double lo, hi;
-    if (core_.kind == Core::kSegment) {
-      lo = std::min(side(core_.p0_S), side(core_.p1_S));
-      hi = std::max(side(core_.p0_S), side(core_.p1_S));
-    } else {
-      const double hx = core_.half_x, hy = core_.half_y;
-      lo = hi = side(Vector3d(-hx, -hy, 0));
-      for (const Vector3d& p : {Vector3d(hx, -hy, 0), Vector3d(hx, hy, 0), Vector3d(-hx, hy, 0)}) {
-        lo = std::min(lo, side(p));
-        hi = std::max(hi, side(p));
-      }
+    double lo = n.dot(vertices_M_[0] - a), hi = lo;
+    for (int i = 1; i < num_vertices_; ++i) {
+      const double side = n.dot(vertices_M_[i] - a);
+      lo = std::min(lo, side);
+      hi = std::max(hi, side);
     }
     return lo > reach || hi < -reach;
   }
 
   Core core_;
   Eigen::Isometry3d X_SM_ = Eigen::Isometry3d::Identity();
+  Vector3d vertices_M_[4];  // the core's segment ends or rectangle corners, frame M
+  int num_vertices_ = 0;
   double cutoff_ = 0;
 };
 
