@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <vector>
 
 #include "sim/bullet_convert.h"
 #include "sim/primitive_distance.h"
@@ -19,6 +20,10 @@ namespace graspsim::sim {
 namespace {
 
 using Eigen::Vector3d;
+
+// How far (m) a primitive's core may move from where its cache of nearby triangles was filled
+// before the cache is filled again: the hand moves far less than this in most steps of a shake.
+constexpr double kCacheReach_m = 1e-3;
 
 // The primitive's core (a segment or a rectangle) and radius in its own frame S, read from its
 // Bullet shape; kind kNone for any other shape (then every triangle goes to GJK).
@@ -92,34 +97,88 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
               kCullSlack_m;
   }
 
+  // Whether this pass can use the cache of triangles near the core (a primitive's core).
+  bool Cacheable() const { return core_.kind != Core::kNone; }
+
+  // Whether the cache holds every triangle that can be within the cutoff of the core now: the
+  // cache holds those within cutoff + kCacheReach_m of the core where it was filled, and no
+  // point of the (rigid) core has moved farther than its farthest vertex.
+  bool CacheCovers() const {
+    if (!cache_filled_ || cache_cutoff_ != cutoff_) return false;
+    for (int i = 0; i < num_vertices_; ++i)
+      if ((vertices_M_[i] - cache_vertices_M_[i]).squaredNorm() > kCacheReach_m * kCacheReach_m)
+        return false;
+    return true;
+  }
+
+  // Refills the cache from the mesh: call processAllTriangles with this callback over the box
+  // [lo, hi] between Fill and Filled. The box holds every point within cutoff + kCacheReach_m of
+  // the core (the box of its vertices, grown by that), so every triangle the cache needs.
+  void Fill(btVector3& lo, btVector3& hi) {
+    Eigen::AlignedBox3d box;
+    for (int i = 0; i < num_vertices_; ++i) box.extend(vertices_M_[i]);
+    const Vector3d grow = Vector3d::Constant(cutoff_ + kCacheReach_m);
+    lo = ToBt(Vector3d(box.min() - grow));
+    hi = ToBt(Vector3d(box.max() + grow));
+    cache_.clear();
+    filling_ = true;
+  }
+  void Filled() {
+    filling_ = false;
+    cache_filled_ = true;
+    cache_cutoff_ = cutoff_;
+    std::copy(vertices_M_, vertices_M_ + num_vertices_, cache_vertices_M_);
+  }
+
+  // The pass over the cached triangles, in the mesh's order (the BVH reports its leaves in one
+  // order whatever the box), so GJK sees the same triangles in the same order as from the mesh.
+  void ProcessCache() {
+    for (CachedTriangle& t : cache_) {
+      if (Culled(ToEigen(t.v[0]), ToEigen(t.v[1]), ToEigen(t.v[2]), cutoff_)) continue;
+      btVector3 v[3] = {t.v[0], t.v[1], t.v[2]};
+      btConvexTriangleCallback::processTriangle(v, t.part, t.index);
+    }
+  }
+
   void processTriangle(btVector3* triangle, int part, int index) override {
+    if (filling_) {
+      if (!Culled(ToEigen(triangle[0]), ToEigen(triangle[1]), ToEigen(triangle[2]),
+                  cutoff_ + kCacheReach_m))
+        cache_.push_back({{triangle[0], triangle[1], triangle[2]}, part, index});
+      return;
+    }
     if (core_.kind != Core::kNone && Culled(ToEigen(triangle[0]), ToEigen(triangle[1]),
-                                            ToEigen(triangle[2])))
+                                            ToEigen(triangle[2]), cutoff_))
       return;
     btConvexTriangleCallback::processTriangle(triangle, part, index);
   }
 
  private:
-  // Whether triangle (a, b, c) (frame M) lies farther than the cutoff from the core.
-  bool Culled(const Vector3d& a, const Vector3d& b, const Vector3d& c) const {
+  struct CachedTriangle {
+    btVector3 v[3];
+    int part, index;
+  };
+
+  // Whether triangle (a, b, c) (frame M) lies farther than `cutoff` from the core.
+  bool Culled(const Vector3d& a, const Vector3d& b, const Vector3d& c, double cutoff) const {
     // the centroid g bounds the triangle's distance from the core both ways: the triangle holds
     // g (distance <= |g - core|) and lies within rho of it (distance >= |g - core| - rho), so
     // only a triangle between the two bounds needs more
     const Vector3d g = (a + b + c) / 3;
     const double g_core = CoreDistance(g);
-    if (g_core <= cutoff_) return false;
+    if (g_core <= cutoff) return false;
     const double rho2 =
         std::max({(a - g).squaredNorm(), (b - g).squaredNorm(), (c - g).squaredNorm()});
-    if (g_core > cutoff_ && (g_core - cutoff_) * (g_core - cutoff_) > rho2) return true;
-    if (FarFromPlane(a, b, c)) return true;
+    if (g_core > cutoff && (g_core - cutoff) * (g_core - cutoff) > rho2) return true;
+    if (FarFromPlane(a, b, c, cutoff)) return true;
     if (core_.kind == Core::kSegment)
-      return SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c).distance > cutoff_;
+      return SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c).distance > cutoff;
     const Vector3d a_S = X_SM_ * a, b_S = X_SM_ * b, c_S = X_SM_ * c;
     // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
-    if ((a_S.z() > cutoff_ && b_S.z() > cutoff_ && c_S.z() > cutoff_) ||
-        (a_S.z() < -cutoff_ && b_S.z() < -cutoff_ && c_S.z() < -cutoff_))
+    if ((a_S.z() > cutoff && b_S.z() > cutoff && c_S.z() > cutoff) ||
+        (a_S.z() < -cutoff && b_S.z() < -cutoff && c_S.z() < -cutoff))
       return true;
-    return RectangleTriangleClosest(core_.half_x, core_.half_y, a_S, b_S, c_S).distance > cutoff_;
+    return RectangleTriangleClosest(core_.half_x, core_.half_y, a_S, b_S, c_S).distance > cutoff;
   }
 
   // Distance (m) of point x_M from the core.
@@ -138,11 +197,12 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
 
   // Whether every core vertex lies beyond the cutoff on one side of the triangle's plane (the
   // plane holds the triangle, so the core is farther from it than that).
-  bool FarFromPlane(const Vector3d& a, const Vector3d& b, const Vector3d& c) const {
+  bool FarFromPlane(const Vector3d& a, const Vector3d& b, const Vector3d& c,
+                    double cutoff) const {
     const Vector3d n = (b - a).cross(c - a);
     const double len = n.norm();
     if (!(len > 0)) return false;
-    const double reach = cutoff_ * len;  // distances scaled by |n|
+    const double reach = cutoff * len;  // distances scaled by |n|
     double lo = n.dot(vertices_M_[0] - a), hi = lo;
     for (int i = 1; i < num_vertices_; ++i) {
       const double side = n.dot(vertices_M_[i] - a);
@@ -157,6 +217,11 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
   Vector3d vertices_M_[4];  // the core's segment ends or rectangle corners, frame M
   int num_vertices_ = 0;
   double cutoff_ = 0;
+  // the triangles near the core (in the mesh's order, frame M), where the core was when filled
+  std::vector<CachedTriangle> cache_;
+  Vector3d cache_vertices_M_[4];
+  double cache_cutoff_ = 0;
+  bool cache_filled_ = false, filling_ = false;
 };
 
 // btConvexConcaveCollisionAlgorithm::processCollision (Bullet 3.24) with the culling callback.
@@ -181,7 +246,17 @@ class PrimitiveMeshAlgorithm : public btActivatingCollisionAlgorithm {
     callback_.setTimeStepAndCounters(concave->getMargin(), info, convex, mesh, out);
     callback_.m_manifoldPtr->setBodies(convex->getCollisionObject(), mesh->getCollisionObject());
     callback_.Begin(*convex, *mesh, concave->getMargin());
-    concave->processAllTriangles(&callback_, callback_.getAabbMin(), callback_.getAabbMax());
+    if (callback_.Cacheable()) {
+      if (!callback_.CacheCovers()) {
+        btVector3 lo, hi;
+        callback_.Fill(lo, hi);
+        concave->processAllTriangles(&callback_, lo, hi);
+        callback_.Filled();
+      }
+      callback_.ProcessCache();
+    } else {
+      concave->processAllTriangles(&callback_, callback_.getAabbMin(), callback_.getAabbMax());
+    }
     out->refreshContactPoints();
     callback_.clearWrapperData();
   }

@@ -4,7 +4,10 @@
 // with one filter: a triangle whose exact distance to the primitive (sim/primitive_distance.h)
 // is larger than the manifold's contact threshold plus kCullSlack_m never reaches GJK, since
 // GJK would add no contact for it. The contacts are those of Bullet's own algorithm; only the
-// cost of the far triangles of the primitive's bounding box is saved.
+// cost of the far triangles of the primitive's bounding box is saved. Each primitive-mesh pair
+// keeps the triangles within the cutoff + 1 mm of its core, in the mesh's order, and walks the
+// BVH again only once the core has moved more than 1 mm since: GJK sees the same triangles in
+// the same order as from the mesh (DynamicsWorld.PrimitivesOnAFineMeshMoveBitwiseAsWithBulletsOwnAlgorithm).
 
 #include <memory>
 
