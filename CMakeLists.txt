@@ -66,10 +66,13 @@ else()
   set(GRASPSIM_SANITIZER_DEBUG -g1)
 endif()
 if(GRASPSIM_SANITIZE)
-  # -O1: ASan's recommended level (at -O0 the Eigen-heavy tests run several times slower, for no
-  # extra findings); assertions stay on (a Debug build, NDEBUG unset); line tables only
+  # -O2 (ASan wants -O1 or more): at -O1 clang leaves Eigen's small evaluator functions out of
+  # line, and the instrumented tests spend their time in calls; -O2 ran planner_tests in 32.8
+  # instead of 42.4 CPU s (Plan.KeepsOnlyThreeExamplesOf100000... 15.7 -> 9.6 s) for 6% more
+  # compile time of its libraries and tests (228 -> 243 s). Assertions stay on (a Debug build,
+  # NDEBUG unset); line tables only
   string(REPLACE "-g" "" CMAKE_CXX_FLAGS_DEBUG "${CMAKE_CXX_FLAGS_DEBUG}")
-  add_compile_options(-O1 ${GRASPSIM_SANITIZER_DEBUG} -fsanitize=address,undefined
+  add_compile_options(-O2 ${GRASPSIM_SANITIZER_DEBUG} -fsanitize=address,undefined
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
