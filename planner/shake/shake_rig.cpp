@@ -129,10 +129,12 @@ std::vector<double> BoneMasses(const hand::HandModel& hand, const std::vector<in
 Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                   const ShakeParams& p) {
   Rig rig;
-  // the part's spinning friction is mu, the hand's the patch's lever: their product is the
-  // soft contact's torsional friction
+  // the soft contact's torsional friction, 2/3 mu a: Bullet combines spinning friction as
+  // spin_A friction_B + spin_B friction_A (btManifoldResult::calculateCombinedSpinningFriction),
+  // so the hand carries the patch's lever 2/3 a with friction 1 and the part mu with spinning
+  // friction 0 (with mu on both sides the lever was mu (1 + 2/3 a) = 0.50 m, 300x the patch)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
-                                 kHandGroup, p.mu);
+                                 kHandGroup, 0.0);
   // per hand: the owners and bone masses; the palms carry the rest (the hands weigh the part)
   std::vector<std::vector<int>> owners;
   std::vector<std::vector<double>> masses;
