@@ -32,23 +32,24 @@ TEST(PlanInterrupt, WritesTheSamplesDoneExitsWith130AndResumesToTheUninterrupted
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = kScenes + "cem_box.yaml";
-  // 3000 samples take about 6 s on 2 idle cores (cem_box samples at about 500/s there)
-  const std::vector<std::string> common = {"plan", scene, "--grasps", "3000", "--shake", "0",
+  // 10000 samples: cem_box samples at 500 to 1700 per s on 2 cores (1700 on an idle machine,
+  // where 3000 samples were done in 1.75 s, before the signal), so the plan is still running
+  const std::vector<std::string> common = {"plan", scene, "--grasps", "10000", "--shake", "0",
                                            "--no-png", "-q"};
 
-  // interrupted 2.5 s in: mesh preparation (under a second) done, sampling well under way
+  // interrupted 2 s in: mesh preparation (under a second) done, sampling under way
   std::vector<std::string> cut_args = common;
   for (const char* a : {"--threads", "2", "-o"}) cut_args.push_back(a);
   cut_args.push_back((dir / "cut").string());
   const pid_t pid = testing::StartGraspsim(cut_args, (dir / "cut.log").string());
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   ASSERT_EQ(ExitCode(pid), 130) << Slurp((dir / "cut.log").string());
   const nlohmann::json cut = nlohmann::json::parse(Slurp((dir / "cut" / "grasps.json").string()));
   ASSERT_TRUE(cut["interrupted"].get<bool>());
   const int done = cut["summary"]["samples"].get<int>();
-  ASSERT_LT(done, 3000) << "the plan ended before the signal: the case under test did not happen";
-  std::cout << "interrupted after " << done << " of 3000 samples\n";
+  ASSERT_LT(done, 10000) << "the plan ended before the signal: the case under test did not happen";
+  std::cout << "interrupted after " << done << " of 10000 samples\n";
 
   // resumed on another thread count
   const std::string resume = std::string(GRASPSIM_BINARY) + " plan --resume " +
