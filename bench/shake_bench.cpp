@@ -9,11 +9,15 @@
 #include <benchmark/benchmark.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -193,6 +197,22 @@ std::string Flag(int argc, char** argv, const std::string& name, const std::stri
   return fallback;
 }
 
+// --name=N as a whole number >= minimum (fallback when absent); throws naming the flag otherwise.
+int IntFlag(int argc, char** argv, const std::string& name, int fallback, int minimum) {
+  const std::string text = Flag(argc, argv, name, std::to_string(fallback));
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < minimum)
+    throw std::runtime_error("--" + name + "=" + text + ": expected a whole number >= " +
+                             std::to_string(minimum));
+  return value;
+}
+
 // For each case: plan 200 samples, shake the best `top` usable grasps and `rejected` samples
 // rejected as not force closure with >= 3 contacts, and count how often "epsilon > 0" and
 // "passes" agree. One table row per case and mode; with --csv=FILE one line per grasp.
@@ -201,16 +221,21 @@ std::string Flag(int argc, char** argv, const std::string& name, const std::stri
 // kind (force closure that fails, non-closure that passes) per case and mode into DIR as
 // <case>_<mode>_<fc|nfc>_<pass|fail>_id<id>.png (recording the strip's moments changes no outcome).
 int Agreement(int argc, char** argv) {
-  const int top = std::stoi(Flag(argc, argv, "top", "50"));
-  const int rejected = std::stoi(Flag(argc, argv, "rejected", "20"));
-  const int threads = std::stoi(Flag(argc, argv, "threads", "1"));
+  const int top = IntFlag(argc, argv, "top", 50, 0);
+  const int rejected = IntFlag(argc, argv, "rejected", 20, 0);
+  const int threads = IntFlag(argc, argv, "threads", 1, 1);
   const std::string modes = Flag(argc, argv, "modes", "exact");
   const std::string csv_path = Flag(argc, argv, "csv", "");
   const std::string strips_dir = Flag(argc, argv, "strips", "");
-  const int strips_per = std::stoi(Flag(argc, argv, "strips_per", "2"));
+  const int strips_per = IntFlag(argc, argv, "strips_per", 2, 0);
   std::optional<graspsim::sim::Renderer> renderer;
-  if (!strips_dir.empty()) renderer.emplace(400, 300, 2);
+  if (!strips_dir.empty()) {
+    std::filesystem::create_directories(strips_dir);  // throws, naming the folder, when it cannot
+    renderer.emplace(400, 300, 2);
+  }
   std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
+  if (!csv_path.empty() && !csv)
+    throw std::runtime_error(csv_path + ": cannot write the CSV (" + std::strerror(errno) + ")");
   if (csv) std::fprintf(csv, "case,mode,id,epsilon,force_closure,contacts,passed,offset_mm,verdict\n");
   std::printf("| part (grip) | mode | FC | non-FC | FC+p | nFC+p | agree | max off | CPU s/grasp |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
@@ -298,8 +323,15 @@ int Agreement(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--agreement") return Agreement(argc, argv);
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) != "--agreement") continue;
+    try {
+      return Agreement(argc, argv);
+    } catch (const std::exception& e) {  // a bad flag value, an unwritable CSV or strip folder
+      std::fprintf(stderr, "shake_bench --agreement: %s\n", e.what());
+      return 2;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   TableReporter reporter;
