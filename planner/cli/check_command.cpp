@@ -156,7 +156,10 @@ void AddCheckCommand(CLI::App& app) {
   cmd->add_flag("--strict", options->strict,
                 "a part under 1/20 or over 20 times the hand's length is an error (exit 2), not "
                 "a warning");
-  cmd->callback([options] { RunCheck(*options); });
+  // every core, within one program-wide TBB limit as the other commands have: without one,
+  // Embree's device (mesh orientation) sets its own and TBB warned "The number of workers is
+  // currently limited to 1" on stderr
+  cmd->callback([options] { app::WithThreads(0, [&] { RunCheck(*options); }); });
 }
 
 }  // namespace graspsim::cli
