@@ -31,6 +31,16 @@ std::string FlawedBoxStl(const TempDir& dir, bool open = false) {
   return dir.Write(open ? "open_box.stl" : "box.stl", sim::testing::StlBinary(box));
 }
 
+TEST(CheckCommand, LeavesTheThreadLibrarysWarningsOffStandardError) {
+  // without a program-wide TBB limit, Embree's device (mesh orientation) set its own and TBB
+  // printed "TBB Warning: The number of workers is currently limited to 1" on every check
+  TempDir dir;
+  const CliRun r = Graspsim(dir, "check '" + FlawedBoxStl(dir) + "' --units mm");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("usable"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("TBB"))) << r.err;
+}
+
 TEST(CheckCommand, ReportsARepairedBoxAsJsonAndExitsZero) {
   TempDir dir;
   const std::string file = FlawedBoxStl(dir);
