@@ -21,7 +21,12 @@ void KeepNearer(ClosestPoints& best, const ClosestPoints& candidate) {
 // swaps the roles of the two sets
 ClosestPoints Swapped(const ClosestPoints& c) { return {c.q, c.p, c.distance}; }
 
-// closest point of segment [a, b] to x
+std::array<Vector3d, 4> RectangleCorners(double hx, double hy) {
+  return {Vector3d(-hx, -hy, 0), Vector3d(hx, -hy, 0), Vector3d(hx, hy, 0), Vector3d(-hx, hy, 0)};
+}
+
+}  // namespace
+
 ClosestPoints PointSegmentClosest(const Vector3d& x, const Vector3d& a, const Vector3d& b) {
   const Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -32,12 +37,6 @@ ClosestPoints PointSegmentClosest(const Vector3d& x, const Vector3d& a, const Ve
 ClosestPoints PointRectangleClosest(const Vector3d& x_R, double hx, double hy) {
   return Make(x_R, Vector3d(std::clamp(x_R.x(), -hx, hx), std::clamp(x_R.y(), -hy, hy), 0.0));
 }
-
-std::array<Vector3d, 4> RectangleCorners(double hx, double hy) {
-  return {Vector3d(-hx, -hy, 0), Vector3d(hx, -hy, 0), Vector3d(hx, hy, 0), Vector3d(-hx, hy, 0)};
-}
-
-}  // namespace
 
 ClosestPoints SegmentSegmentClosest(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
                                     const Vector3d& q1) {

@@ -18,6 +18,14 @@ struct ClosestPoints {
   double distance;
 };
 
+/// Closest point of segment [a, b] (q) to point x (p).
+ClosestPoints PointSegmentClosest(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b);
+
+/// Closest point of the solid rectangle [-half_x, half_x] x [-half_y, half_y] x {0} of frame R
+/// (q) to point x_R (p); everything in frame R.
+ClosestPoints PointRectangleClosest(const Eigen::Vector3d& x_R, double half_x, double half_y);
+
 /// Closest points between segments [p0, p1] (p) and [q0, q1] (q).
 ClosestPoints SegmentSegmentClosest(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                     const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);

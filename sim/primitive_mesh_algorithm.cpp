@@ -147,9 +147,7 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
         cache_.push_back({{triangle[0], triangle[1], triangle[2]}, part, index});
       return;
     }
-    if (core_.kind != Core::kNone && Culled(ToEigen(triangle[0]), ToEigen(triangle[1]),
-                                            ToEigen(triangle[2]), cutoff_))
-      return;
+    // not filling: a shape without a core (Cacheable() false), every triangle to GJK
     btConvexTriangleCallback::processTriangle(triangle, part, index);
   }
 
@@ -169,7 +167,7 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
     if (g_core <= cutoff) return false;
     const double rho2 =
         std::max({(a - g).squaredNorm(), (b - g).squaredNorm(), (c - g).squaredNorm()});
-    if (g_core > cutoff && (g_core - cutoff) * (g_core - cutoff) > rho2) return true;
+    if ((g_core - cutoff) * (g_core - cutoff) > rho2) return true;
     if (FarFromPlane(a, b, c, cutoff)) return true;
     if (core_.kind == Core::kSegment)
       return SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c).distance > cutoff;
@@ -183,16 +181,9 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
 
   // Distance (m) of point x_M from the core.
   double CoreDistance(const Vector3d& x_M) const {
-    if (core_.kind == Core::kRectangle) {
-      const Vector3d x = X_SM_ * x_M;
-      return Vector3d(std::max(std::abs(x.x()) - core_.half_x, 0.0),
-                      std::max(std::abs(x.y()) - core_.half_y, 0.0), x.z())
-          .norm();
-    }
-    const Vector3d d = vertices_M_[1] - vertices_M_[0];
-    const double dd = d.squaredNorm();
-    const double t = dd > 0 ? std::clamp((x_M - vertices_M_[0]).dot(d) / dd, 0.0, 1.0) : 0.0;
-    return (x_M - (vertices_M_[0] + t * d)).norm();
+    if (core_.kind == Core::kRectangle)
+      return PointRectangleClosest(X_SM_ * x_M, core_.half_x, core_.half_y).distance;
+    return PointSegmentClosest(x_M, vertices_M_[0], vertices_M_[1]).distance;
   }
 
   // Whether every core vertex lies beyond the cutoff on one side of the triangle's plane (the
