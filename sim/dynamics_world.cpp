@@ -413,6 +413,16 @@ void DynamicsWorld::SetBodyTorque(int index, const Vector3d& tau_W) {
   impl_->bodies[index].torque_W = tau_W;
 }
 
+void DynamicsWorld::SetDriveTimeConstants(double t_s) {
+  if (!(std::isfinite(t_s) && t_s > 0)) {
+    std::ostringstream s;
+    s << "joint drive time constant should be a positive number of s (was " << t_s << ")";
+    throw InputError(s.str());
+  }
+  for (Impl::Articulation& a : impl_->articulations)
+    for (Impl::Motor& m : a.motors) m.drive.time_constant_s = t_s;
+}
+
 double DynamicsWorld::BodyMass(int index) const { return impl_->at(index, "body").mass; }
 
 void DynamicsWorld::Step() {

@@ -151,6 +151,10 @@ class DynamicsWorld {
   void SetBodyAcceleration(int index, const Eigen::Vector3d& a_W);
   /// Constant external torque on body `index` (N m, W), applied every step until changed.
   void SetBodyTorque(int index, const Eigen::Vector3d& tau_W);
+  /// Sets the time constant of every articulation's joint drive (JointAxis::Drive::
+  /// time_constant_s: how fast an unloaded drive may turn, tau / (stiffness time_constant_s)).
+  /// Throws InputError unless t_s is a positive number.
+  void SetDriveTimeConstants(double t_s);
   /// Mass of body `index` (kg; 0 for static bodies).
   double BodyMass(int index) const;
   /// Advances one time step (joint drives first, then Bullet's step).

@@ -62,6 +62,7 @@ void CheckParams(const ShakeParams& p) {
   CheckNonNegative(p.mu, "mu");
   CheckPositive(p.timestep_s, "timestep_s");
   CheckNonNegative(p.settle_s, "settle_s");
+  CheckPositive(p.settle_drive_time_s, "settle_drive_time_s");
   CheckNonNegative(p.ramp_s, "ramp_s");
   CheckPositive(p.squeeze_depth_m, "squeeze_depth_m");
   CheckPositive(p.link_density, "link_density");
@@ -446,6 +447,10 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     bool finite;
   };
   const auto advance = [&](long s) {
+    // gravity begins: the drives follow the part at their holding speed (ShakeParams::
+    // settle_drive_time_s)
+    if (exact && s == settle_steps + 1 && settle_steps > 0)
+      w.SetDriveTimeConstants(shake_internal::kHoldDriveTime);
     Motion m;
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
     m.g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold) : Vector3d::Zero();

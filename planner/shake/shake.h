@@ -80,6 +80,13 @@ struct ShakeParams {
   /// 10 deg within 2 s of gravity, measured).
   int solver_iterations = 40;
   double settle_s = 0.1;          ///< zero-gravity squeeze before each direction
+  /// Exact mode: the joint drives' time constant (s) during the settle, 10x the one they hold
+  /// the load with (0.02 s): the fingers close the plan's 0-1 mm gaps at a tenth of the speed
+  /// and the grip builds up over the settle, as in the preload phase of a human grasp (Johansson
+  /// & Westling 1984), instead of striking the part (at 0.02 s the human hand's fingers hit it
+  /// at up to 7.5 rad/s and knocked 62 of the 362 force-closure grasps of the agreement study
+  /// out of the hand before any load: README "Shake test").
+  double settle_drive_time_s = 0.2;
   double ramp_s = 0.05;           ///< gravity ramps linearly from 0 over this time
   double squeeze_depth_m = 0.005; ///< spring rest point inside the part along the push direction
   double link_density = 1100;     ///< kg/m^3 of the moving links (soft tissue + bone ~ 1.1 g/cm^3)

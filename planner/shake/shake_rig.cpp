@@ -21,8 +21,6 @@ constexpr double kRigidRange = 0.15;
 constexpr double kHoldSpan = 0.5;
 // The squeeze may take at most this share of a joint's torque cap.
 constexpr double kSqueezeCapShare = 0.7;
-// Time constant of the joint drives (s).
-constexpr double kDriveTime = 0.02;
 
 double ShapeVolume(const sim::ConvexShape& shape) {
   constexpr double pi = std::numbers::pi;
@@ -230,7 +228,8 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
       d.feedforward = std::clamp(tau, -cap, cap);
       d.stiffness = cap / kHoldSpan;
       d.max_effort = cap;
-      d.time_constant_s = kDriveTime;
+      // the fingers close the plan's gaps gently during the settle (see ShakeParams)
+      d.time_constant_s = p.settle_s > 0 ? p.settle_drive_time_s : kHoldDriveTime;
       if (cap > 0) al.drive = d;
       index[l] = static_cast<int>(a.links.size());
       a.links.push_back(std::move(al));

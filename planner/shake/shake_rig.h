@@ -53,6 +53,10 @@ struct PreparedGrasp {
   const Eigen::Isometry3d& X_WH() const { return hands.front().X_WH; }
 };
 
+/// Exact mode: time constant (s) of the joint drives once gravity acts (JointAxis::Drive): they
+/// follow a part moving away at up to tau / (stiffness x this), 7.5 rad/s for 0.3 N m at an MCP.
+inline constexpr double kHoldDriveTime = 0.02;
+
 /// Collision margin of the hull in the hull mode (m); the hull is shrunk by it first.
 inline constexpr double kHullMargin = 0.0005;
 

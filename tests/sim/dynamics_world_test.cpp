@@ -179,6 +179,30 @@ TEST(DynamicsWorld, ArticulationDriveTurnsTheLinkToWhereItsTorqueVanishes) {
   EXPECT_NEAR(turn.axis().x(), 1.0, 1e-6);
 }
 
+TEST(DynamicsWorld, DriveTimeConstantSetsHowFastAnUnloadedLinkTurnsButNotWhereItStops) {
+  // the same drive as above (tau = 0.05 + 0.5 (0.2 - q), at rest at q = 0.3), once with its
+  // time constant and once set 10x: the unloaded link turns at most at tau / (stiffness T),
+  // 0.15 / (0.5 x 0.2) = 1.5 rad/s for the slow one at the start (0.075 rad in 0.05 s), while
+  // the fast one has nearly arrived; both end where the torque vanishes
+  const auto run = [](double time_constant, int steps) {
+    DynamicsWorld w({1.0 / 240, 20});
+    ArticulationParams a = Arm(0.5);
+    a.links[0].drive = JointAxis::Drive{0.2, 0.05, 0.5, 1.0, 0.02};
+    const int base = w.AddArticulation(a);
+    w.SetDriveTimeConstants(time_constant);
+    for (int s = 0; s < steps; ++s) w.Step();
+    return w.LinkJointAngle(base + 1);
+  };
+  const double fast = run(0.02, 12), slow = run(0.2, 12);
+  EXPECT_GT(fast, 0.25);
+  EXPECT_LT(slow, 0.075 + 1e-3);
+  EXPECT_GT(slow, 0.5 * 0.075);
+  EXPECT_NEAR(run(0.2, 2400), 0.3, 2e-3);
+  DynamicsWorld w({1.0 / 240, 20});
+  EXPECT_THROW(w.SetDriveTimeConstants(0), InputError);
+  EXPECT_THROW(w.SetDriveTimeConstants(std::nan("")), InputError);
+}
+
 TEST(DynamicsWorld, ArticulationDrivesEachJointOfAThreeAxisChainAtOnePivot) {
   // an MCP-like joint: two massless links without shapes, then the bone; each joint driven in
   // turn must reach where its drive's torque vanishes (q = 0.066 / 2 = 0.033) while the others

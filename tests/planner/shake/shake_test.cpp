@@ -226,18 +226,19 @@ TEST(ShakeTest, HeavierPartSlipsMoreWithTheSameGrasp) {
   EXPECT_GT(heavy.squeeze_n, light.squeeze_n);
 }
 
-TEST(ShakeTest, OneSidedContactIsEjectedWhileSqueezing) {
+TEST(ShakeTest, OneSidedContactPushesThePartOutOfTheHand) {
   // only the left pad touches (the right one opened by 0.3 rad): its squeeze shoves the part
-  // away before gravity acts
+  // away along +x, slowly while the fingers close gently in the settle, and out of the hand
+  // within 0.1 s once gravity acts and the drives follow at their holding speed
   GraspResult g = PadGrasp();
   g.joints << 0.0, 0.3;
   g.contacts.pop_back();
-  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), FastParams(0.8));
+  const ShakeParams p = FastParams(0.8);
+  const ShakeReport r = ShakeTestReport(PadHand(), g, BoxPart(0.2), p);
   EXPECT_FALSE(r.outcome.passed);
-  EXPECT_TRUE(r.outcome.while_squeezing) << r.outcome.verdict;
   EXPECT_EQ(r.outcome.failed_phase, "+x");
-  EXPECT_NE(r.outcome.verdict.find("ejected while squeezing"), std::string::npos)
-      << r.outcome.verdict;
+  ASSERT_TRUE(r.outcome.time_to_fall_s.has_value());
+  EXPECT_LT(*r.outcome.time_to_fall_s, p.settle_s + 0.1) << r.outcome.verdict;
   // the left pad pushes the part along +x, away from itself
   EXPECT_GT(r.outcome.slip_direction_H.x(), 0.9);
 }
