@@ -331,6 +331,32 @@ std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n) {
   return out.str();
 }
 
+std::string FormatShakeSurfaceNote(const std::vector<GraspResult>& grasps) {
+  constexpr double kOnSurface = 0.5e-3;  // issue 11's tolerance for a contact on the surface
+  int shaken = 0, inside = 0;
+  double deepest = 0;
+  std::string shape;
+  for (const GraspResult& g : grasps) {
+    if (!g.shake) continue;
+    ++shaken;
+    if (g.shake->max_contact_offset_m <= kOnSurface) continue;
+    ++inside;
+    if (g.shake->max_contact_offset_m > deepest) {
+      deepest = g.shake->max_contact_offset_m;
+      shape = g.shake->collision_shape;
+    }
+  }
+  if (inside == 0) return "";
+  std::ostringstream out;
+  out << inside << " of " << shaken << " shaken grasp"
+      << (shaken == 1 ? "" : "s") << (inside == 1 ? " has" : " have") << " a contact up to " << std::fixed
+      << std::setprecision(1) << 1000 * deepest << " mm inside the " << shape
+      << " the shake collides with: " << (inside == 1 ? "its verdict is" : "their verdicts are")
+      << " the " << shape << "'s"
+      << (shape == "convex hull" ? "; shake: {collision: exact} shakes the part's own surface" : "");
+  return out.str();
+}
+
 namespace {
 
 json ShakeJson(const ShakeOutcome& k) {

@@ -213,6 +213,14 @@ std::string FormatSummary(const PlanSummary& summary);
 /// one line each: "#k id I group of N eps E natural S palm G mm task T"; empty without groups.
 std::string FormatBestOfGroups(const std::vector<GraspResult>& ranked, int n);
 
+/// A note for the shaken grasps whose planned contacts lie inside the shape the shake collided
+/// with by more than 0.5 mm (the convex hull of a concave part, README "Shake test"): then
+/// their verdicts are the hull's, not the part's. One sentence without a line end, e.g. "3 of 3
+/// shaken grasps have a contact up to 35.6 mm inside the convex hull the shake collides with:
+/// their verdicts are the convex hull's; shake: {collision: exact} shakes the part's own
+/// surface"; "" when every shaken grasp's contacts are within 0.5 mm of it (or none was shaken).
+std::string FormatShakeSurfaceNote(const std::vector<GraspResult>& grasps);
+
 /// What grasps.json records about a two-hand run (planner/two_hands.h).
 struct TwoHandInfo {
   std::string second_hand;         ///< the second hand model's name

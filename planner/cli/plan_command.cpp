@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "planner/app/app.h"
+#include "planner/results.h"
 #include "planner/cli/commands.h"
 #include "sim/error.h"
 
@@ -166,6 +167,8 @@ void RunPlan(const PlanOptions& o) {
       passed += g.shake->passed;
     }
     std::cout << "shaken:         " << passed << " of " << shaken << " held\n";
+    const std::string note = planner::FormatShakeSurfaceNote(plan.result.grasps);
+    if (!note.empty()) std::cout << "note:           " << note << "\n";
   }
   std::cout << "wrote:          " << written.front();
   if (scene.output.csv) std::cout << ", " << written[1];

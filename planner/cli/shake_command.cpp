@@ -7,8 +7,10 @@
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "planner/app/app.h"
+#include "planner/results.h"
 #include "planner/cli/commands.h"
 
 namespace graspsim::cli {
@@ -59,7 +61,12 @@ void Run(const ShakeOptions& o) {
     std::cout << "no usable grasp to shake\n";
     throw Exit{kExitUnusable};
   }
-  std::cout << "passed:  " << passed << " of " << shaken.size() << "\nwrote:   " << o.grasps << "\n";
+  std::cout << "passed:  " << passed << " of " << shaken.size() << "\n";
+  std::vector<planner::GraspResult> now;  // the grasps shaken by this run (the file may hold more)
+  for (int i : shaken) now.push_back(plan.grasps[i]);
+  const std::string note = planner::FormatShakeSurfaceNote(now);
+  if (!note.empty()) std::cout << "note:    " << note << "\n";
+  std::cout << "wrote:   " << o.grasps << "\n";
   for (const std::string& s : strips) std::cout << "strip:   " << s << "\n";
 }
 

@@ -82,6 +82,31 @@ TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
     EXPECT_EQ(a, b) << "grasp " << i << " changed beyond its shake outcome";
   }
   EXPECT_EQ(shaken, 2);
+  // the cylinder is convex: its contacts lie on the hull the default mode shakes against
+  EXPECT_EQ(shake.out.find("note:"), std::string::npos) << shake.out;
+  fs::remove_all(dir);
+}
+
+TEST(ShakeCli, SaysWhenAContactLiesInsideTheHullTheShakeCollidesWith) {
+  // the shipped tunnel console is a hollow shell: its grasps of the grab handle have contacts
+  // tens of mm inside its convex hull, which the default mode shakes against
+  const fs::path dir = fs::temp_directory_path() / "graspsim_shake_cli_hull_note_test";
+  fs::remove_all(dir);
+  const std::string bin = GRASPSIM_BINARY;
+  const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/tunnel_console.yaml";
+  const Outcome plan =
+      Shell(bin + " plan " + scene + " -o " + dir.string() + " --grasps 300 -q --no-png");
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  const Outcome shake = Shell(bin + " shake " + (dir / "grasps.json").string() + " --top 1 --no-png");
+  ASSERT_EQ(shake.code, 0) << shake.out;
+  EXPECT_NE(shake.out.find("note:    1 of 1 shaken grasp has a contact up to "), std::string::npos)
+      << shake.out;
+  EXPECT_NE(shake.out.find("inside the convex hull the shake collides with: its verdict is the "
+                           "convex hull's; shake: {collision: exact}"),
+            std::string::npos)
+      << shake.out;
+  const nlohmann::json after = nlohmann::json::parse(Read(dir / "grasps.json"));
+  EXPECT_GT(after["grasps"][0]["shake"]["max_contact_offset_m"].get<double>(), 0.0005);
   fs::remove_all(dir);
 }
 

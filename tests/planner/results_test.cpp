@@ -578,6 +578,28 @@ TEST(GraspsCsv, HasAHeaderAndOneRowPerGraspWithQuotedReasons) {
             std::string::npos);
 }
 
+TEST(FormatShakeSurfaceNote, WarnsOnlyWhenAShakenGraspsContactLiesInsideTheShapeShaken) {
+  std::vector<GraspResult> g(3);
+  EXPECT_EQ(FormatShakeSurfaceNote(g), "") << "nothing shaken";
+  for (GraspResult& x : g) {
+    x.shake = ShakeOutcome{};
+    x.shake->collision_shape = "convex hull";
+    x.shake->max_contact_offset_m = 0.0004;  // within the 0.5 mm of the surface
+  }
+  EXPECT_EQ(FormatShakeSurfaceNote(g), "") << "every contact on the hull";
+  g[1].shake->max_contact_offset_m = 0.0356;
+  g[2].shake->max_contact_offset_m = 0.0012;
+  EXPECT_EQ(FormatShakeSurfaceNote(g),
+            "2 of 3 shaken grasps have a contact up to 35.6 mm inside the convex hull the shake "
+            "collides with: their verdicts are the convex hull's; shake: {collision: exact} "
+            "shakes the part's own surface");
+  // the exact mode's own surface gets no advice to use it
+  for (GraspResult& x : g) x.shake->collision_shape = "exact mesh";
+  g.resize(2);
+  EXPECT_EQ(FormatShakeSurfaceNote(g),
+            "1 of 2 shaken grasps has a contact up to 35.6 mm inside the exact mesh the shake "
+            "collides with: its verdict is the exact mesh's");
+}
 
 }  // namespace
 }  // namespace graspsim::planner
