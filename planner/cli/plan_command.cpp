@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "planner/app/app.h"
-#include "planner/results.h"
 #include "planner/cli/commands.h"
+#include "planner/results.h"
 #include "sim/error.h"
 
 namespace graspsim::cli {

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "planner/app/app.h"
-#include "planner/results.h"
 #include "planner/cli/commands.h"
+#include "planner/results.h"
 
 namespace graspsim::cli {
 namespace {

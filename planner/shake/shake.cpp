@@ -446,9 +446,10 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     double slip, angle;
     bool finite;
   };
+  // the fingers close the plan's gaps gently during the settle (ShakeParams::
+  // settle_drive_time_s), and follow the part at their holding speed once gravity begins
+  if (exact && settle_steps > 0) w.SetDriveTimeConstants(p.settle_drive_time_s);
   const auto advance = [&](long s) {
-    // gravity begins: the drives follow the part at their holding speed (ShakeParams::
-    // settle_drive_time_s)
     if (exact && s == settle_steps + 1 && settle_steps > 0)
       w.SetDriveTimeConstants(shake_internal::kHoldDriveTime);
     Motion m;

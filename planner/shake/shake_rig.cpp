@@ -228,8 +228,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
       d.feedforward = std::clamp(tau, -cap, cap);
       d.stiffness = cap / kHoldSpan;
       d.max_effort = cap;
-      // the fingers close the plan's gaps gently during the settle (see ShakeParams)
-      d.time_constant_s = p.settle_s > 0 ? p.settle_drive_time_s : kHoldDriveTime;
+      d.time_constant_s = kHoldDriveTime;  // RunPhase slows it for the settle
       if (cap > 0) al.drive = d;
       index[l] = static_cast<int>(a.links.size());
       a.links.push_back(std::move(al));
