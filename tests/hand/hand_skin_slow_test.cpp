@@ -35,8 +35,9 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShapeInEveryGrip) {
         const std::vector<Eigen::Vector3d> points =
             testing::ShapeSurfacePoints(hand, testing::SomePalmPose(), q);
         ASSERT_GT(points.size(), 200u);
+        const testing::InsideMesh inside(skin);
         int outside = 0;
-        for (const Eigen::Vector3d& p : points) outside += !testing::Inside(skin, p);
+        for (const Eigen::Vector3d& p : points) outside += !inside(p);
         EXPECT_EQ(outside, 0) << grip.name << (side == Side::kLeft ? " (left)" : "") << ": of "
                               << points.size() << " points";
       }

@@ -22,6 +22,7 @@ using testing::ShapeSurfacePoints;
 using testing::SignedVolume;
 using testing::SomePalmPose;
 using testing::Inside;
+using testing::InsideMesh;
 
 TEST(HandSkin, IsClosedAndWoundOutwardOpenAndClosed) {
   // one grip here, open and closed; every grip of both hands in the slow tests
@@ -37,6 +38,26 @@ TEST(HandSkin, IsClosedAndWoundOutwardOpenAndClosed) {
   }
 }
 
+TEST(InsideMesh, TellsThePointsInsideACapsuleFromThoseOutside) {
+  // the test helper itself, on an analytic shape: a capsule of radius 10 mm and half length
+  // 20 mm, finely tessellated; points within 9 mm of its axis segment are inside, beyond 11 mm out
+  const sim::TriangleMesh m = sim::TessellateCapsule(sim::Capsule(0.01, 0.02), 32);
+  const InsideMesh inside(m);
+  int in = 0, out = 0, checked = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vector3d p = 0.035 * Vector3d::Random();
+    const Vector3d axis_point(0, 0, std::clamp(p.z(), -0.02, 0.02));
+    const double d = (p - axis_point).norm();
+    if (d > 0.009 && d < 0.011) continue;
+    ++checked;
+    if (d <= 0.009) in += !inside(p);
+    if (d >= 0.011) out += inside(p);
+  }
+  EXPECT_GT(checked, 3000);
+  EXPECT_EQ(in, 0) << "inside points said outside";
+  EXPECT_EQ(out, 0) << "outside points said inside";
+}
+
 TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
   // one closed grip here (fingertips on the palm, bent joints); every grip in the slow tests
   const HandModel hand = BuiltInHand("human");
@@ -44,12 +65,10 @@ TEST(HandSkin, EnclosesEveryPointOfEveryLinkShape) {
   const sim::TriangleMesh skin = HandSkin(hand, SomePalmPose(), q);
   const std::vector<Vector3d> points = ShapeSurfacePoints(hand, SomePalmPose(), q);
   ASSERT_GT(points.size(), 200u);
-  // every point in Release; every 4th under the sanitizers (41 s under ASan for all of them),
-  // which check memory, not the geometry
-  const std::size_t stride = GRASPSIM_SANITIZED ? 4 : 1;
-  int outside = 0, checked = 0;
-  for (std::size_t i = 0; i < points.size(); i += stride, ++checked) outside += !Inside(skin, points[i]);
-  EXPECT_EQ(outside, 0) << "of " << checked << " points";
+  const InsideMesh inside(skin);
+  int outside = 0;
+  for (const Vector3d& p : points) outside += !inside(p);
+  EXPECT_EQ(outside, 0) << "of " << points.size() << " points";
 }
 
 TEST(HandSkin, LiesWithinTheBlendOfTheLinkShapes) {
