@@ -9,6 +9,9 @@ option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 # the sanitizer tree runs only the fast tests (ctest -LE slow): it need not build the slow ones
 option(GRASPSIM_SLOW_TESTS "Build the tests labelled slow (whole plans, the browser page, Slurm)" ON)
+# scripts/test builds the fast suite only in the sanitizer tree (it runs every test once: the fast
+# ones under ASan+UBSan, the slow ones in Release); scripts/build release turns it back on
+option(GRASPSIM_FAST_TESTS "Build the tests not labelled slow" ON)
 option(GRASPSIM_UNITY_BUILD "Compile the libraries' and test programs' files a few at a time as one unit" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # GRASPSIM_FUZZ=ON (clang only) builds tests/fuzz's libFuzzer targets, with every library

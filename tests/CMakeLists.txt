@@ -1,6 +1,7 @@
 # One GoogleTest executable per tests/ folder (mirroring the source tree), linking only the
 # library it tests; *_slow_test.cpp files of a folder form a second executable labelled slow
-# (whole plans, bulk mesh walks: the sanitizer run skips them). Only tests/cli depends on the
+# (whole plans, bulk mesh walks, and the few cases a sanitizer masks: scripts/test runs them in
+# Release only, and the fast ones only in the sanitizer tree). Only tests/cli depends on the
 # graspsim program. GoogleTest and Eigen are precompiled once and reused by every executable.
 include(GoogleTest)
 set(GRASPSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
@@ -38,7 +39,8 @@ function(graspsim_tests folder name)
     endif()
   endforeach()
   foreach(kind fast slow)
-    if(NOT ${kind} OR (kind STREQUAL "slow" AND NOT GRASPSIM_SLOW_TESTS))
+    if(NOT ${kind} OR (kind STREQUAL "slow" AND NOT GRASPSIM_SLOW_TESTS)
+       OR (kind STREQUAL "fast" AND NOT GRASPSIM_FAST_TESTS))
       continue()
     endif()
     set(target ${name})

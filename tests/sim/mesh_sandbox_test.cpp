@@ -9,9 +9,6 @@
 #include "sim/error.h"
 #include "tests/sim/mesh_test_shapes.h"
 #include "tests/sim/test_support.h"
-#include "sim/sanitizers.h"
-
-constexpr bool kSanitized = GRASPSIM_SANITIZED;  // sim/sanitizers.h
 
 namespace graspsim::sim {
 namespace {
@@ -49,31 +46,6 @@ TEST(RunInSandbox, StopsAnImporterThatNeverEndsAtItsCpuLimit) {
   EXPECT_EQ(message,
             "hang.dae: the COLLADA importer ran out of time (more than 1 s of CPU time; the file "
             "is malformed or too large)");
-}
-
-TEST(RunInSandbox, RefusesAnImporterThatAllocatesBeyondTheMemoryLimit) {
-  if (kSanitized) GTEST_SKIP() << "no address-space limit under ASan/TSan (shadow memory)";
-  SandboxLimits limits;
-  limits.memory_bytes = 64u << 20;
-  const std::string message = ErrorOf([&] {
-    RunInSandbox("big.off", "OFF", limits, []() -> TriangleMesh {
-      std::vector<char> huge(std::size_t{1} << 30, 1);  // 1 GiB, as a forged header would ask
-      return TriangleMesh{{Eigen::Vector3d(huge[12345], 0, 0)}, {}};
-    });
-  });
-  EXPECT_EQ(message,
-            "big.off: the OFF importer ran out of memory (limit 64 MiB; see GRASPSIM_MEMORY_LIMIT)");
-}
-
-TEST(RunInSandbox, TurnsACrashOfTheImporterIntoAMessage) {
-  if (kSanitized) GTEST_SKIP() << "a sanitizer reports the crash and aborts on purpose";
-  const std::string message = ErrorOf([] {
-    RunInSandbox("crash.x", "X", {}, []() -> TriangleMesh {
-      std::raise(SIGSEGV);
-      return {};
-    });
-  });
-  EXPECT_THAT(message, StartsWith("crash.x: the X importer crashed on this file (signal 11: "));
 }
 
 }  // namespace
