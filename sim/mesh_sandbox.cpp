@@ -56,6 +56,14 @@ void SendText(int fd, Status status, const std::string& text) {
   const rlimit cpu_limit{cpu, cpu + 1};  // SIGXCPU, then SIGKILL a second later
   ::setrlimit(RLIMIT_CPU, &cpu_limit);
   ::signal(SIGXCPU, SIG_DFL);
+  // a fault in the importer ends the child by its signal, which the parent reports as the
+  // importer's crash: the sanitizers' and libFuzzer's handlers (inherited from the parent) would
+  // turn it into an abort, which under the sanitizers means a finding in our own code. Debian's
+  // assimp is not instrumented, and ASan's allocator makes some of its reads of freed or
+  // uninitialised memory fault where glibc's does not (the OBJ importer on
+  // tests/fuzz/regressions/mesh/obj_importer_segv_under_asan.obj)
+  ::signal(SIGSEGV, SIG_DFL);
+  ::signal(SIGBUS, SIG_DFL);
   try {
     const TriangleMesh mesh = load();
     const Status status = kMesh;

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "sim/error.h"
 #include "sim/mesh_io.h"
@@ -17,9 +19,15 @@ namespace fs = std::filesystem;
 
 TEST(MeshFuzzRegressions, EachIsRefusedWithItsPathAndTheReasonFound) {
   // what each finding did before it was fixed, and what the user gets now
-  const std::map<std::string, std::string> reasons = {
+  // (two reasons: the first in a plain build, the second under the sanitizers)
+  const std::map<std::string, std::vector<std::string>> reasons = {
       // assimp 5.2.5 loops for minutes on a COLLADA <p> index list holding "1." (fuzzer, 89 runs)
-      {"collada_index_list_hang.dae", "the COLLADA importer ran out of time (more than 1 s"},
+      {"collada_index_list_hang.dae", {"the COLLADA importer ran out of time (more than 1 s"}},
+      // a mutated Blender OBJ export (fuzzer, 666 runs): assimp 5.2.5's OBJ importer finds no
+      // mesh in it with glibc's allocator and faults with ASan's; under the sanitizers that
+      // aborted the fuzzer until the sandbox's child left faults to the default handler
+      {"obj_importer_segv_under_asan.obj",
+       {"OBJ file has no triangles", "the OBJ importer crashed on this file (signal 11"}},
   };
   const fs::path folder = fs::path(GRASPSIM_SOURCE_DIR) / "tests/fuzz/regressions/mesh";
   int checked = 0;
@@ -37,7 +45,9 @@ TEST(MeshFuzzRegressions, EachIsRefusedWithItsPathAndTheReasonFound) {
     EXPECT_THAT(message, ::testing::StartsWith(path + ": "));
     const auto it = reasons.find(e.path().filename().string());
     ASSERT_NE(it, reasons.end()) << "add the finding's reason to this test";
-    EXPECT_THAT(message, ::testing::HasSubstr(it->second));
+    std::vector<::testing::Matcher<std::string>> any;
+    for (const std::string& reason : it->second) any.push_back(::testing::HasSubstr(reason));
+    EXPECT_THAT(message, ::testing::AnyOfArray(any));
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(reasons.size()));

@@ -1,10 +1,7 @@
-// The sandbox's memory limit and crash report, in the slow suite because that is the one
-// scripts/test runs outside the sanitizers: ASan's shadow memory needs terabytes of address
-// space (no limit can be set), and a sanitizer reports the child's crash and aborts on purpose.
-#include <gmock/gmock.h>
+// The sandbox's memory limit, in the slow suite because that is the one scripts/test runs outside
+// the sanitizers: ASan's shadow memory needs terabytes of address space (no limit can be set).
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <vector>
 
 #include "sim/error.h"
@@ -15,7 +12,6 @@
 namespace graspsim::sim {
 namespace {
 
-using ::testing::StartsWith;
 using testing::ErrorOf;
 
 TEST(RunInSandbox, RefusesAnImporterThatAllocatesBeyondTheMemoryLimit) {
@@ -30,17 +26,6 @@ TEST(RunInSandbox, RefusesAnImporterThatAllocatesBeyondTheMemoryLimit) {
   });
   EXPECT_EQ(message,
             "big.off: the OFF importer ran out of memory (limit 64 MiB; see GRASPSIM_MEMORY_LIMIT)");
-}
-
-TEST(RunInSandbox, TurnsACrashOfTheImporterIntoAMessage) {
-  if (GRASPSIM_SANITIZED) GTEST_SKIP() << "a sanitizer reports the crash and aborts on purpose";
-  const std::string message = ErrorOf([] {
-    RunInSandbox("crash.x", "X", {}, []() -> TriangleMesh {
-      std::raise(SIGSEGV);
-      return {};
-    });
-  });
-  EXPECT_THAT(message, StartsWith("crash.x: the X importer crashed on this file (signal 11: "));
 }
 
 }  // namespace

@@ -48,5 +48,15 @@ TEST(RunInSandbox, StopsAnImporterThatNeverEndsAtItsCpuLimit) {
             "is malformed or too large)");
 }
 
+TEST(RunInSandbox, TurnsACrashOfTheImporterIntoAMessage) {
+  const std::string message = ErrorOf([] {
+    RunInSandbox("crash.x", "X", {}, []() -> TriangleMesh {
+      std::raise(SIGSEGV);
+      return {};
+    });
+  });
+  EXPECT_THAT(message, StartsWith("crash.x: the X importer crashed on this file (signal 11: "));
+}
+
 }  // namespace
 }  // namespace graspsim::sim
