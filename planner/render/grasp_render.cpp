@@ -88,12 +88,13 @@ bool FacesEye(const Contact& c, const Vector3d& e_W) {
   return -c.n_W.normalized().dot(e_W) > std::sin(6.0 * std::numbers::pi / 180);
 }
 
+// occluders: the part's triangles near the hand, cast along e_W
 bool Visible(const Contact& c, const Vector3d& e_W, const PlacedHand& hand,
-             const sim::TriangleMesh& occluders_W, double length) {
+             const ParallelRays& occluders, double length) {
   if (!FacesEye(c, e_W)) return false;
   if (hand.Blocks(c.p_W, e_W, length)) return false;
   const Vector3d o = c.p_W - 1e-5 * c.n_W.normalized();
-  return !RayCast(occluders_W, Isometry3d::Identity(), o, e_W).has_value();
+  return !occluders.Cast(o).has_value();
 }
 
 // the hand's bounds: its shapes' bounds (the skin lies within a few mm of them)
@@ -209,7 +210,8 @@ bool ContactVisible(const Contact& c, const Vector3d& view_dir_W, const hand::Ha
   Vector3d lo, hi;
   HandBounds(placed, lo, hi);
   const double length = (hi - lo).norm() + (c.p_W - 0.5 * (lo + hi)).norm();
-  return Visible(c, -view_dir_W.normalized(), placed, occluders_W, length);
+  const Vector3d e = -view_dir_W.normalized();
+  return Visible(c, e, placed, ParallelRays(occluders_W, e), length);
 }
 
 GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& hand,
@@ -234,13 +236,14 @@ GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& han
   bool first = true;
   for (const Vector3d& d : CandidateViews(preferred_W)) {
     const Vector3d e = -d;
+    const ParallelRays rays(occluders, e);
     GraspView view;
     view.direction_W = d;
     std::vector<Vector3d> seen;
     double facing = 0;  // mean cosine between the seen contacts' outward normals and the eye
     for (const Contact& c : grasp.contacts) {
       const double length = reach + (c.p_W - 0.5 * (lo + hi)).norm();
-      if (!Visible(c, e, placed, occluders, length)) continue;
+      if (!Visible(c, e, placed, rays, length)) continue;
       seen.push_back(c.p_W);
       facing += -c.n_W.normalized().dot(e);
     }
@@ -260,7 +263,7 @@ GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& han
     // the hand's links seen past the part, eyes above the horizon, closeness to the preferred
     int links_seen = 0;
     for (const Vector3d& p : hand_points)
-      links_seen += !RayCast(occluders, Isometry3d::Identity(), p, e).has_value();
+      links_seen += !rays.Cast(p).has_value();
     const double score = view.visible_contacts + 0.4 * std::min(view.spread / breadth, 1.0) +
                          0.2 * facing + 0.2 * links_seen / std::max<double>(1, hand_points.size()) +
                          (e.z() < -0.1 ? -0.45 : 0.1 * e.z()) + 0.05 * e.dot(-preferred_W.normalized());
