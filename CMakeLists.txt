@@ -34,6 +34,9 @@ option(GRASPSIM_WERROR "Treat compiler warnings as errors" OFF)
 if(GRASPSIM_WERROR)
   add_compile_options(-Werror)
 endif()
+# the test programs alone (tests/CMakeLists.txt): scripts/test compiles the fast suite only in
+# the clang sanitizer tree, so CI holds its files to clang's warnings there
+option(GRASPSIM_TESTS_WERROR "Treat compiler warnings in the test programs as errors" OFF)
 # ccache, when installed, lets build trees and worktrees share compiled objects
 find_program(GRASPSIM_CCACHE ccache)
 if(GRASPSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -13,6 +13,9 @@ target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS} ${GRASP
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})
+if(GRASPSIM_TESTS_WERROR)
+  target_compile_options(graspsim_test_pch PUBLIC -Werror)
+endif()
 
 # Test files compiled on their own, not in a unity batch: their file-local helpers (kScenes,
 # Slurp, CliRun, Box, Pose, kPi, ...) share names with another file's of the same folder
