@@ -81,24 +81,4 @@ double PartHeightAgainst(const sim::TriangleMesh& mesh_M, const Eigen::Isometry3
 std::optional<double> RayCast(const sim::TriangleMesh& mesh_M, const Eigen::Isometry3d& X_WM,
                               const Eigen::Vector3d& o_W, const Eigen::Vector3d& d_W);
 
-/// RayCast for many rays of one direction against one mesh (world frame): the triangles are
-/// binned once on a grid across the direction, so each ray tests only the triangles of its cell,
-/// with RayCast's arithmetic (the same answers, bit for bit, tested). Keeps a reference to mesh_W.
-class ParallelRays {
- public:
-  ParallelRays(const sim::TriangleMesh& mesh_W, const Eigen::Vector3d& d_W);
-  /// RayCast(mesh_W, identity, o_W, d_W)
-  std::optional<double> Cast(const Eigen::Vector3d& o_W) const;
-
- private:
-  const sim::TriangleMesh& mesh_;
-  Eigen::Vector3d d_, u_, v_;   // the direction and two unit axes across it
-  double lo_u_ = 0, lo_v_ = 0, inv_u_ = 0, inv_v_ = 0;
-  int n_ = 0;                   // cells per side (0: an empty mesh)
-  std::vector<int> start_;      // cell c's triangles: index_[start_[c] .. start_[c + 1])
-  std::vector<int> index_;
-  int CellU(double a) const;
-  int CellV(double b) const;
-};
-
 }  // namespace graspsim::planner

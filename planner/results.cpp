@@ -349,7 +349,8 @@ std::string FormatShakeSurfaceNote(const std::vector<GraspResult>& grasps) {
   if (inside == 0) return "";
   std::ostringstream out;
   out << inside << " of " << shaken << " shaken grasp" << (shaken == 1 ? "" : "s")
-      << (inside == 1 ? " has" : " have") << " a contact up to " << std::fixed << std::setprecision(1) << 1000 * deepest << " mm inside the " << shape
+      << (inside == 1 ? " has" : " have") << " a contact up to " << std::fixed
+      << std::setprecision(1) << 1000 * deepest << " mm inside the " << shape
       << " the shake collides with: " << (inside == 1 ? "its verdict is" : "their verdicts are")
       << " the " << shape << "'s"
       << (shape == "convex hull" ? "; shake: {collision: exact} shakes the part's own surface" : "");

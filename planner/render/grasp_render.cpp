@@ -9,6 +9,7 @@
 
 #include "hand/kinematics.h"
 #include "planner/approach.h"
+#include "sim/ray_grid.h"
 #include "planner/grouping.h"
 #include "planner/render/shake_strip.h"
 #include "sim/bitmap_font.h"
@@ -90,7 +91,7 @@ bool FacesEye(const Contact& c, const Vector3d& e_W) {
 
 // occluders: the part's triangles near the hand, cast along e_W
 bool Visible(const Contact& c, const Vector3d& e_W, const PlacedHand& hand,
-             const ParallelRays& occluders, double length) {
+             const sim::ParallelRays& occluders, double length) {
   if (!FacesEye(c, e_W)) return false;
   if (hand.Blocks(c.p_W, e_W, length)) return false;
   const Vector3d o = c.p_W - 1e-5 * c.n_W.normalized();
@@ -211,7 +212,7 @@ bool ContactVisible(const Contact& c, const Vector3d& view_dir_W, const hand::Ha
   HandBounds(placed, lo, hi);
   const double length = (hi - lo).norm() + (c.p_W - 0.5 * (lo + hi)).norm();
   const Vector3d e = -view_dir_W.normalized();
-  return Visible(c, e, placed, ParallelRays(occluders_W, e), length);
+  return Visible(c, e, placed, sim::ParallelRays(occluders_W, e), length);
 }
 
 GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& hand,
@@ -236,7 +237,7 @@ GraspView ChooseGraspView(const PlanRequest& request, const hand::HandModel& han
   bool first = true;
   for (const Vector3d& d : CandidateViews(preferred_W)) {
     const Vector3d e = -d;
-    const ParallelRays rays(occluders, e);
+    const sim::ParallelRays rays(occluders, e);
     GraspView view;
     view.direction_W = d;
     std::vector<Vector3d> seen;

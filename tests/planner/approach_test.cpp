@@ -6,7 +6,6 @@
 #include <random>
 
 #include "sim/error.h"
-#include "tests/planner/test_meshes.h"
 
 namespace graspsim::planner {
 namespace {
@@ -166,42 +165,6 @@ TEST(RayCast, HitsTheNearFaceOfABoxAndMissesBesideIt) {
   ASSERT_TRUE(hit);
   EXPECT_NEAR(*hit, 0.9, 1e-12);
   EXPECT_FALSE(RayCast(box, X_WM, X_WM * Vector3d(0.3, 0, 1), X_WM.linear() * -Vector3d::UnitZ()));
-}
-
-TEST(ParallelRays, GivesRayCastsAnswersBitForBitIncludingRaysThroughVerticesAndEdges) {
-  // a sphere of 2,400 triangles in a random pose, rays of one direction from random points and
-  // from points aimed exactly at vertices and edge midpoints (where the binning's bounds matter)
-  sim::TriangleMesh m = testing::Sphere(0.05, 40, 30);
-  const Eigen::Isometry3d X_WM = SomePose();
-  for (Vector3d& v : m.vertices) v = X_WM * v;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> uniform(-1, 1);
-  int hits = 0, checked = 0;
-  for (int dir = 0; dir < 12; ++dir) {
-    const Vector3d d = Vector3d(uniform(rng), uniform(rng), uniform(rng)).normalized();
-    const ParallelRays rays(m, d);
-    std::vector<Vector3d> targets;
-    for (int k = 0; k < 200; ++k) targets.push_back(X_WM * (0.06 * Vector3d(uniform(rng), uniform(rng), uniform(rng))));
-    for (int k = 0; k < 100; ++k) {
-      const Eigen::Vector3i& f = m.triangles[(k * 37) % m.triangles.size()];
-      targets.push_back(m.vertices[f[0]]);
-      targets.push_back(0.5 * (m.vertices[f[1]] + m.vertices[f[2]]));
-    }
-    for (const Vector3d& target : targets) {
-      const Vector3d o = target - 0.2 * d;
-      const std::optional<double> slow = RayCast(m, Eigen::Isometry3d::Identity(), o, d);
-      const std::optional<double> fast = rays.Cast(o);
-      ASSERT_EQ(slow.has_value(), fast.has_value()) << "direction " << dir << " from " << o.transpose();
-      if (slow) {
-        EXPECT_EQ(*slow, *fast);
-        ++hits;
-      }
-      ++checked;
-    }
-  }
-  EXPECT_EQ(checked, 12 * 400);
-  EXPECT_GT(hits, 12 * 200);  // every vertex and edge ray, and some of the random ones
-  EXPECT_FALSE(ParallelRays(sim::TriangleMesh{}, Vector3d::UnitZ()).Cast(Vector3d::Zero()));
 }
 
 }  // namespace
