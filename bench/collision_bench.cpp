@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/collision_world.h"
+#include "sim/mesh_geometry.h"
 
 namespace graspsim::sim {
 namespace {
@@ -72,7 +73,7 @@ std::vector<Isometry3d> TangentPoses(double radius, double gap) {
     const Vector3d dir = Vector3d(u(rng), u(rng), u(rng)).normalized();
     const Vector3d axis = dir.unitOrthogonal();
     Isometry3d X = Isometry3d::Identity();
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis).toRotationMatrix();
+    X.linear() = sim::RotationBetween(Vector3d::UnitZ(), axis);
     X.translation() = dir * (kSphereRadius + radius + gap);
     poses.push_back(X);
   }

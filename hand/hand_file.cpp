@@ -10,6 +10,7 @@
 
 #include "hand/hand_model.h"
 #include "sim/error.h"
+#include "sim/mesh_geometry.h"
 
 namespace graspsim::hand {
 namespace {
@@ -185,9 +186,7 @@ HandModel ParseHandChecked(const std::string& yaml_text, const std::string& sour
             const Eigen::Vector3d b = r.Vec3(c["to"], "capsule to", unit);
             shape.X_LS.translation() = (a + b) / 2;
             if ((b - a).norm() > 1e-12)
-              shape.X_LS.linear() =
-                  Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a)
-                      .toRotationMatrix();
+              shape.X_LS.linear() = sim::RotationBetween(Eigen::Vector3d::UnitZ(), b - a);
             shape.shape = sim::Capsule(radius, (b - a).norm() / 2);
           } else {
             if (!c["half_length"]) r.Fail(c, "a capsule is missing 'half_length' (or from/to)");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/error.h"
+#include "sim/mesh_geometry.h"
 
 namespace graspsim::hand {
 namespace {
@@ -33,11 +34,6 @@ Eigen::Isometry3d Reflect(const Eigen::Isometry3d& X) {
   return out;
 }
 
-// the rotation taking unit vector a to unit vector b (minimal angle)
-Eigen::Matrix3d RotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
-}
-
 LinkShape ScaleShape(const LinkShape& s, const Eigen::Vector3d& f) {
   const Eigen::DiagonalMatrix<double, 3> S(f);
   const double radius_factor = f.x();
@@ -48,7 +44,7 @@ LinkShape ScaleShape(const LinkShape& s, const Eigen::Vector3d& f) {
     const Eigen::Vector3d axis = s.X_LS.linear().col(2);
     const Eigen::Vector3d scaled = S * axis;
     const double n = scaled.norm();
-    out.X_LS.linear() = RotationBetween(axis, scaled / n) * s.X_LS.linear();
+    out.X_LS.linear() = sim::RotationBetween(axis, scaled / n) * s.X_LS.linear();
     out.shape = sim::Capsule(c->radius() * radius_factor, c->half_length() * n);
   } else {
     const auto& r = std::get<sim::Rss>(s.shape);

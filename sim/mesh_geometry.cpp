@@ -46,4 +46,8 @@ double SurfaceArea(const TriangleMesh& mesh) {
   return area;
 }
 
+Eigen::Matrix3d RotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+}
+
 }  // namespace graspsim::sim

@@ -35,4 +35,10 @@ std::vector<Eigen::Vector3d> VertexNormals(const TriangleMesh& mesh);
 /// Total surface area (m^2).
 double SurfaceArea(const TriangleMesh& mesh);
 
+/// The rotation of least angle taking direction a onto direction b (both non-zero, of any
+/// length); a half turn for opposite directions. Eigen's Quaternion::FromTwoVectors, compiled
+/// here once: its fallback for opposite directions instantiates a JacobiSVD, which cost each
+/// file that used it about 4 s of compile under the sanitizers.
+Eigen::Matrix3d RotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 }  // namespace graspsim::sim

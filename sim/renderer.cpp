@@ -277,8 +277,7 @@ void AddMesh(Batch& batch, const TriangleMesh& mesh, const Isometry3d& X_CM, Sha
 // Rotation taking +z onto the direction d (non-zero).
 Isometry3d AlongZ(const Vector3d& origin, const Vector3d& d) {
   Isometry3d X = Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), d.normalized())
-                   .toRotationMatrix();
+  X.linear() = RotationBetween(Vector3d::UnitZ(), d.normalized());
   X.translation() = origin;
   return X;
 }

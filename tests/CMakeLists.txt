@@ -29,8 +29,23 @@ set(GRASPSIM_UNITY_SKIP
 list(TRANSFORM GRASPSIM_UNITY_SKIP PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set_source_files_properties(${GRASPSIM_UNITY_SKIP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
-# graspsim_tests(FOLDER NAME LIBS...): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp -> NAME_slow
+# GRASPSIM_CTEST_SHARDS=ON (scripts/test's sanitizer tree): ctest runs each fast test program as
+# a few shards (GoogleTest's GTEST_TOTAL_SHARDS / GTEST_SHARD_INDEX), one process each, instead
+# of one process per test case. Under ASan+UBSan a process costs about 0.13 CPU s before its
+# first test (the loader's 640k relocations of a 33 MB program, the sanitizers' start, LSan's
+# scan at exit): the 571 fast cases took 267 CPU s one process each, 159 CPU s as the ten whole
+# programs (measured at c487cad). Off by default: `ctest -R NAME` then picks single cases.
+option(GRASPSIM_CTEST_SHARDS "ctest runs each fast test program as a few shards, not a process per case" OFF)
+
+# graspsim_tests(FOLDER NAME LIBS... [SHARDS N]): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp
+# -> NAME_slow; N (default 1): the fast program's shards under GRASPSIM_CTEST_SHARDS, about one
+# per 10 CPU s of its run under ASan+UBSan, so that ctest -j 2 keeps both cores busy to the end
 function(graspsim_tests folder name)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SHARDS" "")
+  set(libs ${arg_UNPARSED_ARGUMENTS})
+  if(NOT arg_SHARDS)
+    set(arg_SHARDS 1)
+  endif()
   file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   set(fast "")
   set(slow "")
@@ -51,7 +66,7 @@ function(graspsim_tests folder name)
       set(target ${name}_slow)
     endif()
     add_executable(${target} ${${kind}})
-    target_link_libraries(${target} PRIVATE ${ARGN} graspsim_test_pch GTest::gtest_main)
+    target_link_libraries(${target} PRIVATE ${libs} graspsim_test_pch GTest::gtest_main)
     target_precompile_headers(${target} REUSE_FROM graspsim_test_pch)
     # a folder's test files compile a few at a time as one unit (CMake's unity build): most of
     # a test file's compile time is parsing the same library headers
@@ -67,21 +82,31 @@ function(graspsim_tests folder name)
     if(kind STREQUAL "slow")
       set(cost 10)
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-      PROPERTIES TIMEOUT 600 LABELS ${kind} COST ${cost})
+    if(kind STREQUAL "fast" AND GRASPSIM_CTEST_SHARDS)
+      math(EXPR last "${arg_SHARDS} - 1")
+      foreach(k RANGE ${last})
+        add_test(NAME ${target}/shard_${k} COMMAND ${target} --gtest_brief=1)
+        # the larger programs' shards first (COST: seconds of a shard, about 10 each)
+        set_tests_properties(${target}/shard_${k} PROPERTIES TIMEOUT 600 LABELS ${kind}
+          COST ${arg_SHARDS} ENVIRONMENT "GTEST_TOTAL_SHARDS=${arg_SHARDS};GTEST_SHARD_INDEX=${k}")
+      endforeach()
+    else()
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+        PROPERTIES TIMEOUT 600 LABELS ${kind} COST ${cost})
+    endif()
   endforeach()
 endfunction()
 
-graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET)  # Bullet: one test checks its globals
-graspsim_tests(hand hand_tests graspsim::hand)
+graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET SHARDS 2)  # Bullet: one test checks its globals
+graspsim_tests(hand hand_tests graspsim::hand SHARDS 2)
 graspsim_tests(planner/quality quality_tests graspsim::quality)
-graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json)
+graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json SHARDS 3)
 graspsim_tests(planner/shake shake_tests graspsim::shake)
-graspsim_tests(planner/render render_tests graspsim::render)
+graspsim_tests(planner/render render_tests graspsim::render SHARDS 2)
 graspsim_tests(planner/scene scene_tests graspsim::scene)
-graspsim_tests(planner/app app_tests graspsim::app TBB::tbb nlohmann_json::nlohmann_json)
+graspsim_tests(planner/app app_tests graspsim::app TBB::tbb nlohmann_json::nlohmann_json SHARDS 3)
 graspsim_tests(planner/serve serve_tests graspsim::serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+graspsim_tests(cli cli_tests graspsim::app nlohmann_json::nlohmann_json PkgConfig::HTTPLIB SHARDS 4)
 foreach(target cli_tests cli_tests_slow)
   if(NOT TARGET ${target})
     continue()

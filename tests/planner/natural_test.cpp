@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hand/kinematics.h"
+#include "sim/mesh_geometry.h"
 #include "tests/planner/test_meshes.h"
 
 namespace graspsim::planner {
@@ -72,7 +73,7 @@ TEST(Naturalness, WrapIsHighWhenTheFingersCurlRoundTheAxisAndLowWhenTheyLieAlong
     // cylinder axis (part z) along the flexion axis, then across it
     const Vector3d axis_W = k == 0 ? flex : Vector3d(flex.cross(Vector3d::UnitZ()).normalized());
     Isometry3d X_WP = Isometry3d::Identity();
-    X_WP.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis_W).toRotationMatrix();
+    X_WP.linear() = sim::RotationBetween(Vector3d::UnitZ(), axis_W);
     in.X_WP = X_WP;
     f.contacts[0].p_W = X_WP * p_P;
     wrap[k] = *ScoreNaturalness(in).wrap;
