@@ -77,14 +77,19 @@ double SimulatedSeconds(const ShakeParams& p) {
   return 6 * (p.settle_s + p.duration_s) + (p.oscillation_s > 0 ? p.settle_s + p.oscillation_s : 0);
 }
 
-// CPU s per grasp by (hull, reference)
+// the modes by the benchmark's `mode` argument
+constexpr ShakeMode kModes[] = {ShakeMode::kExactMesh, ShakeMode::kConvexHull, ShakeMode::kExactLinks};
+constexpr const char* kModeNames[] = {"exact", "hull", "links"};
+
+// CPU s per grasp by (mode, reference)
 std::map<std::pair<int, int>, double>& CpuPerGrasp() {
   static std::map<std::pair<int, int>, double> m;
   return m;
 }
 
 void BM_Shake(benchmark::State& state) {
-  const bool hull = state.range(0) != 0;
+  const int mode = static_cast<int>(state.range(0));
+  const bool hull = kModes[mode] == ShakeMode::kConvexHull;
   const bool reference = state.range(1) != 0;
   const Setup& s = Get();
   if (s.grasps.empty()) {
@@ -92,7 +97,7 @@ void BM_Shake(benchmark::State& state) {
     return;
   }
   ShakeParams p;
-  p.mode = hull ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
+  p.mode = kModes[mode];
   p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
   p.reference_collision = reference;
   p.stop_when_settled = !reference;
@@ -109,7 +114,7 @@ void BM_Shake(benchmark::State& state) {
       SimulatedSeconds(p) * i, benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_Shake)->ArgNames({"hull", "reference"})->ArgsProduct({{0, 1}, {1, 0}})
+BENCHMARK(BM_Shake)->ArgNames({"mode", "reference"})->ArgsProduct({{0, 1, 2}, {1, 0}})
     ->Unit(benchmark::kMillisecond)->Iterations(kGrasps);
 
 class TableReporter : public benchmark::ConsoleReporter {
@@ -118,9 +123,11 @@ class TableReporter : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       if (run.iterations == 0) continue;
       const std::string name = run.benchmark_name();
-      const int hull = name.find("hull:1") != std::string::npos;
+      const int mode = name.find("mode:1") != std::string::npos   ? 1
+                       : name.find("mode:2") != std::string::npos ? 2
+                                                                  : 0;
       const int reference = name.find("reference:1") != std::string::npos;
-      CpuPerGrasp()[{hull, reference}] = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      CpuPerGrasp()[{mode, reference}] = run.cpu_accumulated_time / static_cast<double>(run.iterations);
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -261,10 +268,11 @@ int Agreement(int argc, char** argv) {
         ++non;
       }
     }
-    for (const std::string mode : {"exact", "hull"}) {
+    for (int m = 0; m < 3; ++m) {
+      const std::string mode = kModeNames[m];
       if (modes.find(mode) == std::string::npos) continue;
       ShakeParams p = c.params;
-      p.mode = mode == "hull" ? ShakeMode::kConvexHull : ShakeMode::kExactMesh;
+      p.mode = kModes[m];
       p.timestep_s = mode == "hull" ? graspsim::planner::kHullTimestep
                                     : graspsim::planner::kExactTimestep;
       p.mu = c.request.quality.mu;
@@ -341,17 +349,17 @@ int main(int argc, char** argv) {
   const double sim = SimulatedSeconds(p);
   std::printf("\nshake, one thread, human hand, Spherical Grip on a sphere of %d triangles, "
               "%.1f simulated s per grasp:\n", Get().triangles, sim);
-  for (int hull : {0, 1}) {
+  for (int mode : {0, 1, 2}) {
     for (int reference : {1, 0}) {
-      const auto it = CpuPerGrasp().find({hull, reference});
+      const auto it = CpuPerGrasp().find({mode, reference});
       if (it == CpuPerGrasp().end()) continue;
       std::printf("%-5s %-9s %8.3f CPU s per grasp  %7.2f simulated s per CPU s\n",
-                  hull ? "hull" : "exact", reference ? "reference" : "fast", it->second,
+                  kModeNames[mode], reference ? "reference" : "fast", it->second,
                   sim / it->second);
     }
-    if (CpuPerGrasp().count({hull, 0}) && CpuPerGrasp().count({hull, 1}))
+    if (CpuPerGrasp().count({mode, 0}) && CpuPerGrasp().count({mode, 1}))
       std::printf("%-5s fast vs reference: %.1fx (goal: >= 20 simulated s per CPU s)\n",
-                  hull ? "hull" : "exact", CpuPerGrasp()[{hull, 1}] / CpuPerGrasp()[{hull, 0}]);
+                  kModeNames[mode], CpuPerGrasp()[{mode, 1}] / CpuPerGrasp()[{mode, 0}]);
   }
   return 0;
 }

@@ -86,7 +86,7 @@ struct DynamicsWorld::Impl {
   };
   struct Joint {
     std::unique_ptr<btGeneric6DofSpring2Constraint> constraint;
-    std::array<std::optional<JointAxis::Drive>, 3> drives;  // angular axes
+    std::array<std::optional<JointAxis::Drive>, 6> drives;  // by axis (0-2 linear, 3-5 angular)
   };
   struct Motor {
     std::unique_ptr<btMultiBodyJointMotor> motor;
@@ -289,14 +289,13 @@ int DynamicsWorld::AddJoint(const JointParams& p) {
       c.setEquilibriumPoint(axis, ax.equilibrium);
     }
     if (ax.drive) {
-      if (axis < 3) throw InputError("joint drive should drive an angular axis 3-5 (was linear)");
       const JointAxis::Drive& d = *ax.drive;
       CheckDrive(d);
       c.enableMotor(axis, true);
       c.setServo(axis, false);
       c.setTargetVelocity(axis, 0);
       c.setMaxMotorForce(axis, 0);
-      j.drives[axis - 3] = d;
+      j.drives[axis] = d;
     }
   }
   impl_->world.addConstraint(&c, /*disableCollisionsBetweenLinkedBodies=*/true);
@@ -421,6 +420,9 @@ void DynamicsWorld::SetDriveTimeConstants(double t_s) {
   }
   for (Impl::Articulation& a : impl_->articulations)
     for (Impl::Motor& m : a.motors) m.drive.time_constant_s = t_s;
+  for (Impl::Joint& j : impl_->joints)
+    for (auto& d : j.drives)
+      if (d) d->time_constant_s = t_s;
 }
 
 double DynamicsWorld::BodyMass(int index) const { return impl_->at(index, "body").mass; }
@@ -456,13 +458,16 @@ void DynamicsWorld::Step() {
     for (const auto& d : j.drives) any = any || d.has_value();
     if (!any) continue;
     j.constraint->calculateTransforms();
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 6; ++k) {
       if (!j.drives[k]) continue;
-      // Bullet's angle and motor velocity are the parent's turn relative to the child: negated,
-      // so that positive is the child's turn about +x, +y, +z of J
-      const DriveCommand c = Command(*j.drives[k], -j.constraint->getAngle(k));
-      j.constraint->setTargetVelocity(3 + k, -c.velocity);
-      j.constraint->setMaxMotorForce(3 + k, std::abs(c.torque));
+      // Bullet's angle is the parent's turn relative to the child (negated here, so that
+      // positive is the child's turn about +x, +y, +z of J), its offset the child's move
+      // along them; its motor velocity is the parent's relative to the child on every axis
+      const double position =
+          k < 3 ? j.constraint->getRelativePivotPosition(k) : -j.constraint->getAngle(k - 3);
+      const DriveCommand c = Command(*j.drives[k], position);
+      j.constraint->setTargetVelocity(k, -c.velocity);
+      j.constraint->setMaxMotorForce(k, std::abs(c.torque));
     }
   }
   impl_->world.stepSimulation(dt, 0, dt);

@@ -78,12 +78,13 @@ struct JointAxis {
   /// Spring towards `equilibrium` with `stiffness` (N/m or N m/rad) and `damping_ratio`
   /// (relative to critical for the child's mass), when stiffness > 0.
   double stiffness = 0, damping_ratio = 0, equilibrium = 0;
-  /// Torque-limited drive of an angular axis (a position controller with a feed-forward
-  /// torque), when set: each step its torque is
-  ///   tau = clamp(feedforward + stiffness (target - angle), -max_effort, max_effort)
-  /// (N m; angle in rad, positive = the child turned about +axis relative to the parent),
+  /// Effort-limited drive of the axis (a position controller with a feed-forward torque or
+  /// force), when set: each step its effort is
+  ///   tau = clamp(feedforward + stiffness (target - position), -max_effort, max_effort)
+  /// (N m for an angular axis, angle in rad, positive = the child turned about +axis relative
+  /// to the parent; N for a linear one, offset in m, positive = the child moved along +axis),
   /// applied by Bullet's joint motor as an implicit constraint: at most |tau|, in tau's sense,
-  /// and only until the axis turns at tau / (stiffness time_constant_s) (so an unloaded drive
+  /// and only until the axis moves at tau / (stiffness time_constant_s) (so an unloaded drive
   /// settles where tau = 0 instead of overshooting).
   struct Drive {
     double target = 0;
@@ -151,7 +152,7 @@ class DynamicsWorld {
   void SetBodyAcceleration(int index, const Eigen::Vector3d& a_W);
   /// Constant external torque on body `index` (N m, W), applied every step until changed.
   void SetBodyTorque(int index, const Eigen::Vector3d& tau_W);
-  /// Sets the time constant of every articulation's joint drive (JointAxis::Drive::
+  /// Sets the time constant of every joint drive, of articulations and joints (JointAxis::Drive::
   /// time_constant_s: how fast an unloaded drive may turn, tau / (stiffness time_constant_s)).
   /// Throws InputError unless t_s is a positive number.
   void SetDriveTimeConstants(double t_s);

@@ -438,7 +438,8 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   }
   if (auto x = s.Get("collision")) {
     k.params.mode = Choice<ShakeMode>(
-        ctx, *x, {{"exact", ShakeMode::kExactMesh}, {"hull", ShakeMode::kConvexHull}});
+        ctx, *x, {{"exact", ShakeMode::kExactMesh}, {"hull", ShakeMode::kConvexHull},
+                   {"exact_links", ShakeMode::kExactLinks}});
     if (!s.Get("timestep_s"))
       k.params.timestep_s =
           k.params.mode == ShakeMode::kConvexHull ? kHullTimestep : kExactTimestep;

@@ -132,7 +132,7 @@ PreparedPart PreparePart(const ShakePart& part, ShakeMode mode) {
   out.principal_inertia = eig.eigenvalues().cwiseMax(floor);
   out.X_WB.linear() = R;
   out.X_WB.translation() = part.p_WCm;
-  if (mode == ShakeMode::kExactMesh) {
+  if (mode != ShakeMode::kConvexHull) {
     out.mesh_W = sim::CollisionMesh::Build(part.mesh);
   } else {
     // the hull once per part: every phase's world shares it
@@ -405,14 +405,17 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
               double* squeeze, int index, std::vector<ShakeFrame>& frames,
               PhaseMoments* moments) {
-  const bool exact = p.mode == ShakeMode::kExactMesh;
+  // exact and links modes: the part stays on its exact mesh and the hand moves
+  const bool exact = p.mode != ShakeMode::kConvexHull;
   const double dt = p.timestep_s;
   const double hold = ph.name == "oscillate" ? p.oscillation_s : p.duration_s;
   const long settle_steps = std::lround(p.settle_s / dt);
   const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
   sim::DynamicsWorld w({dt, p.solver_iterations, p.reference_collision});
-  const Rig rig = exact ? shake_internal::BuildExactRig(w, grasp, part, p)
-                        : shake_internal::BuildHullRig(w, grasp, part, p);
+  const Rig rig = p.mode == ShakeMode::kExactMesh ? shake_internal::BuildExactRig(w, grasp, part, p)
+                  : p.mode == ShakeMode::kExactLinks
+                      ? shake_internal::BuildLinksRig(w, grasp, part, p)
+                      : shake_internal::BuildHullRig(w, grasp, part, p);
   if (offset) {
     *offset = 0;
     for (const Vector3d& c : grasp.contact_points_W)
@@ -649,7 +652,7 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   report.outcome.max_contact_offset_m = offset;
   report.outcome.squeeze_n = squeeze;
   report.outcome.collision_shape =
-      params.mode == ShakeMode::kExactMesh ? "exact mesh" : "convex hull";
+      params.mode == ShakeMode::kConvexHull ? "convex hull" : "exact mesh";
   return report;
 }
 

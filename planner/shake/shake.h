@@ -53,7 +53,11 @@ struct ShakePart {
 /// still the convex hull: the exact mode with the articulated hand holds the ball's fingertip
 /// grasps but fails the shipped cylinder's and the mug's force-closure grasps (README "Shake
 /// test"), so it is opt-in.
-enum class ShakeMode { kExactMesh, kConvexHull };
+/// kExactLinks: the exact mesh and the moving hand too, but each contact link is its own body
+/// held to the palm by three drives capped by the finger's joint caps through J^T (the hull
+/// mode's sprung links, bounded like a human finger, at the exact mode's step): no joint chain
+/// in the solver.
+enum class ShakeMode { kExactMesh, kConvexHull, kExactLinks };
 
 /// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.
 /// The hull mode's time step (s): its contact springs are explicit in Bullet.

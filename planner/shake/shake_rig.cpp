@@ -246,6 +246,158 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   return rig;
 }
 
+namespace {
+
+// Links mode: how far (m) from its grasped place a contact link's drive reaches its cap.
+constexpr double kLinkHoldSpan = 0.002;
+// Links mode: each contact link's share of the part's mass (at most half of it for all).
+constexpr double kLinkMassShare = 0.15;
+
+// Links mode: the contact links of hand h distal to (or on) each of its links.
+std::vector<int> DistalContactLinks(const PreparedHand& h) {
+  const hand::HandModel& hand = *h.model;
+  std::vector<int> n(hand.num_links(), 0);
+  for (const ContactLink& c : h.links)
+    for (int l = c.link; l > 0; l = hand.links()[l].parent_link) ++n[l];
+  return n;
+}
+
+}  // namespace
+
+double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int link,
+                    const Vector3d& p_W, const Vector3d& v_W, const ShakeParams& p) {
+  const hand::HandModel& hand = *h.model;
+  double cap = kLinkForceCeiling;
+  for (int l = link; l > 0; l = hand.links()[l].parent_link) {
+    const hand::Dof& dof = hand.dofs()[hand.links()[l].parent_dof];
+    if (dof.upper - dof.lower < kRigidRange) continue;
+    const Vector3d e = h.X_WL[l].linear() * dof.axis_J.normalized();
+    const double lever = std::abs((p_W - h.X_WL[l].translation()).cross(v_W).dot(e));
+    const double tau = JointTorqueLimit(dof.joint, p);
+    if (lever * cap * std::max(1, sharing[l]) > tau) cap = tau / (std::max(1, sharing[l]) * lever);
+  }
+  return cap;
+}
+
+Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                  const ShakeParams& p) {
+  Rig rig;
+  // the soft contact's torsional friction as in the exact mode (BuildExactRig)
+  rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
+                                 kHandGroup, 0.0);
+  // the contact links' drive frames (x: the push direction), caps and masses
+  struct LinkDrive {
+    int hand = 0, link = 0;
+    Isometry3d X_WJ = Isometry3d::Identity();
+    Vector3d cap = Vector3d::Zero();      // N, along x, y, z of J
+    Vector3d squeeze = Vector3d::Zero();  // N, J, before the fit
+    double mass = 0;
+  };
+  std::vector<LinkDrive> drives;
+  double normal_sum = 0;
+  for (const PreparedHand& h : grasp.hands)
+    for (const ContactLink& c : h.links) normal_sum += c.f_W.dot(c.u_W);
+  const double load = p.gravity + p.amplitude;
+  const double squeeze = std::max(p.min_grip_force_n,
+                                  p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
+  double links_mass = 0;
+  for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
+    const PreparedHand& h = grasp.hands[hi];
+    const std::vector<int> sharing = DistalContactLinks(h);
+    for (const ContactLink& c : h.links) {
+      if (c.link == 0 || h.model->links()[c.link].shapes.empty()) continue;
+      LinkDrive d;
+      d.hand = static_cast<int>(hi);
+      d.link = c.link;
+      Vector3d a = c.u_W.cross(Vector3d::UnitX());
+      if (a.norm() < 0.1) a = c.u_W.cross(Vector3d::UnitY());
+      d.X_WJ.linear().col(0) = c.u_W;
+      d.X_WJ.linear().col(1) = a.normalized();
+      d.X_WJ.linear().col(2) = c.u_W.cross(a.normalized());
+      d.X_WJ.translation() = c.p_W;
+      for (int k = 0; k < 3; ++k)  // (a joint whose cap is 0 still holds a little)
+        d.cap[k] = std::max(1e-3, LinkForceCap(h, sharing, c.link, c.p_W, d.X_WJ.linear().col(k), p));
+      d.squeeze = d.X_WJ.linear().transpose() * (squeeze / normal_sum * c.f_W);
+      drives.push_back(d);
+    }
+  }
+  // each contact link a share of the part's mass, the palm the rest: not the bones' weight, for
+  // the sequential-impulse solver's sake, which converges poorly on a joint between bodies of
+  // very different masses (a 7 g pad on a 0.19 kg palm let a box slide 10 mm under 1.5 g where
+  // 30 g pads held it within 0.2 mm, measured)
+  for (LinkDrive& d : drives) {
+    d.mass = part.mass * std::min(kLinkMassShare, 0.5 / static_cast<double>(drives.size()));
+    links_mass += d.mass;
+  }
+  // the squeeze scaled as a whole so that no drive needs more than kSqueezeCapShare of its cap
+  double fit = 1;
+  for (const LinkDrive& d : drives)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(d.squeeze[k]) > 0)
+        fit = std::min(fit, kSqueezeCapShare * d.cap[k] / std::abs(d.squeeze[k]));
+  rig.squeeze_n = squeeze * fit;
+
+  // the palms, with every link that is not a contact link's body, in the part's principal frame
+  sim::BodyParams palm;
+  const Isometry3d X_BW = part.X_WB.inverse(Eigen::Isometry);
+  for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
+    const PreparedHand& h = grasp.hands[hi];
+    for (int l = 0; l < h.model->num_links(); ++l) {
+      const bool own = std::any_of(drives.begin(), drives.end(), [&](const LinkDrive& d) {
+        return d.hand == static_cast<int>(hi) && d.link == l;
+      });
+      if (own) continue;
+      for (const hand::LinkShape& s : h.model->links()[l].shapes)
+        palm.shapes.push_back({s.shape, X_BW * h.X_WL[l] * s.X_LS});
+    }
+  }
+  palm.X_WB = part.X_WB;
+  palm.mass = part.mass - links_mass;
+  palm.inertia_B = part.principal_inertia * (palm.mass / part.mass);
+  palm.friction = 1;  // the contact's friction is the product: the part's mu
+  palm.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
+  palm.group = kHandGroup;
+  palm.mask = kPartGroup;
+  rig.palm = world.AddBody(palm);
+  rig.hand_bodies.push_back(rig.palm);
+  for (const PreparedHand& h : grasp.hands) rig.link_body.emplace_back(h.model->num_links(), rig.palm);
+  const double d_max = p.squeeze_depth_m;
+  for (const LinkDrive& d : drives) {
+    const PreparedHand& h = grasp.hands[d.hand];
+    sim::BodyParams b;
+    for (const hand::LinkShape& s : h.model->links()[d.link].shapes) b.shapes.push_back({s.shape, s.X_LS});
+    b.X_WB = h.X_WL[d.link];
+    b.mass = d.mass;
+    b.inertia_B = BoxInertia(b.shapes, b.mass);
+    b.friction = 1;
+    b.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
+    b.group = kHandGroup;
+    b.mask = kPartGroup;
+    const int body = world.AddBody(b);
+    rig.link_body[d.hand][d.link] = body;
+    rig.hand_bodies.push_back(body);
+    sim::JointParams j;
+    j.parent = rig.palm;
+    j.child = body;
+    j.X_WJ = d.X_WJ;
+    for (int k = 0; k < 3; ++k) {
+      sim::JointAxis& x = j.axes[k];
+      // yields up to 3 d, advances up to 2 d along the push direction; 3 d either way across
+      x.lower = -3 * d_max;
+      x.upper = k == 0 ? 2 * d_max : 3 * d_max;
+      sim::JointAxis::Drive drive;
+      drive.target = 0;
+      drive.feedforward = fit * d.squeeze[k];
+      drive.stiffness = d.cap[k] / kLinkHoldSpan;
+      drive.max_effort = d.cap[k];
+      drive.time_constant_s = kHoldDriveTime;  // RunPhase slows it for the settle
+      x.drive = drive;
+    }
+    world.AddJoint(j);
+  }
+  return rig;
+}
+
 Rig BuildHullRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                  const ShakeParams& p) {
   Rig rig;

@@ -78,6 +78,27 @@ struct Rig {
 Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                   const ShakeParams& params);
 
+/// Links mode: the part as a static exact mesh; each hand's palm a rigid body (with every link
+/// that has no contact) carrying the part's mass and inertia about its centre of mass, and each
+/// contact link a body of its own held to the palm by three linear drives along its push
+/// direction and two tangents (its turns locked): each presses with its share of the squeeze
+/// and holds the link's grasped place with at most the force the finger's joint caps allow at
+/// the contact in that direction (J^T: the cap of every joint of the finger over its lever).
+Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
+                  const ShakeParams& params);
+
+/// Links mode: the largest force (N) along unit v_W at p_W on link `link` of hand h that its
+/// finger's joints can hold, each joint with range (not a metacarpal's few degrees) giving at
+/// most its cap over `sharing[j]` (the contact links distal to it, so that all of them at their
+/// caps at once stay within it): min over the joints of cap / (sharing |((p - o) x v) . e|),
+/// at most kLinkForceCeiling (a force through every joint axis is held by the bones).
+double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int link,
+                    const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+                    const ShakeParams& params);
+
+/// Links mode: the largest force of a contact link's drive (N), for a direction no joint resists.
+inline constexpr double kLinkForceCeiling = 100;
+
 /// Hull mode (the implementation before issue 11): the part as a dynamic convex hull, every
 /// link without a contact fixed (of every hand), every contact link pressed by a spring along
 /// its push direction.

@@ -83,6 +83,44 @@ TEST(DynamicsWorld, DriveTurnsTheChildToItsTargetAboutTheJointAxis) {
   EXPECT_NEAR(turn.axis().dot(Vector3d(0, 0, -1)), 1.0, 1e-6);
 }
 
+TEST(DynamicsWorld, LinearDriveMovesTheChildAlongTheJointAxisToItsTarget) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const int body = w.AddBody(Capsule(0.0));
+  JointParams j;
+  j.child = body;
+  j.X_WJ.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();  // J.x = -z of W
+  j.axes[0].lower = -0.05;
+  j.axes[0].upper = 0.05;
+  j.axes[0].drive = JointAxis::Drive{0.02, 0.0, 100.0, 10.0, 0.02};
+  w.AddJoint(j);
+  // (Bullet's motor creeps over the last 1% of the way: 0.01984 m after 1 s, 0.02 after 3 s)
+  for (int s = 0; s < 720; ++s) w.Step();
+  EXPECT_NEAR(w.JointPosition(0, 0), 0.02, 1e-4);
+  EXPECT_NEAR(w.BodyPose(body).translation().z(), -0.02, 1e-4);
+  EXPECT_NEAR(w.BodyPose(body).translation().head<2>().norm(), 0.0, 1e-9);
+}
+
+// A 0.1 kg capsule on a slider along x, pulled along -x by a 9.81 m/s^2 field (0.981 N) and
+// pushed along +x by its drive's 2 N feed-forward, capped at max_effort: the offset after 1 s.
+double SliderOffset(double max_effort) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const int body = w.AddBody(Capsule(0.0));
+  JointParams j;
+  j.child = body;
+  j.axes[0].lower = -0.05;
+  j.axes[0].upper = 0.05;
+  j.axes[0].drive = JointAxis::Drive{0.0, 2.0, 1.0, max_effort, 0.02};
+  w.AddJoint(j);
+  w.SetBodyAcceleration(body, Vector3d(-9.81, 0, 0));
+  for (int s = 0; s < 240; ++s) w.Step();
+  return w.JointPosition(0, 0);
+}
+
+TEST(DynamicsWorld, LinearDrivePushesWithItsFeedForwardForceButNeverBeyondItsMaxEffort) {
+  EXPECT_NEAR(SliderOffset(3.0), 0.05, 1e-3);    // 2 N > 0.981 N: pushed to the upper stop
+  EXPECT_NEAR(SliderOffset(0.5), -0.05, 1e-3);   // capped at 0.5 N: the field wins
+}
+
 // 40 capsules, each hinged to the world and turned by its drive for 0.25 s: the angles reached.
 std::vector<double> DrivenAngles() {
   DynamicsWorld w({1.0 / 240, 20});

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "hand/hand_model.h"
+#include "hand/kinematics.h"
+#include "planner/shake/shake_rig.h"
 #include "tests/planner/shake/pad_hand.h"
 #include "tests/planner/shake/same_outcome.h"
 #include "sim/error.h"
@@ -264,6 +266,84 @@ TEST(ShakeTest, IsDeterministic) {
   EXPECT_EQ(a.verdict, b.verdict);
 }
 
+// The links mode (ShakeMode::kExactLinks): each pad its own body on three drives capped by its
+// joint through J^T. Pushing along x at the contact, 40 mm above the joint, the 1 N m joint
+// holds 25 N; along z (8 mm of lever) and y (none) the pad's bones carry 100 N.
+ShakeParams LinksParams(double mu) {
+  ShakeParams p = FastParams(mu);
+  p.mode = ShakeMode::kExactLinks;
+  return p;
+}
+
+TEST(ShakeLinks, CapsEachDriveByItsJointOverItsLever) {
+  const GraspResult g = PadGrasp();
+  const hand::HandModel& hand = PadHand();
+  shake_internal::PreparedHand h;
+  h.model = &hand;
+  h.X_WL = hand::LinkPoses(hand, Eigen::Isometry3d::Identity(), g.joints);
+  const int left = 1;
+  const std::vector<int> one = {0, 1, 0}, two = {0, 2, 0};
+  const Eigen::Vector3d p(-0.02, 0, 0);
+  EXPECT_NEAR(shake_internal::LinkForceCap(h, one, left, p, Eigen::Vector3d::UnitX(), ShakeParams{}),
+              1.0 / 0.04, 1e-9);
+  // two contact links share the joint: each gets half of it
+  EXPECT_NEAR(shake_internal::LinkForceCap(h, two, left, p, Eigen::Vector3d::UnitX(), ShakeParams{}),
+              0.5 / 0.04, 1e-9);
+  EXPECT_EQ(shake_internal::LinkForceCap(h, one, left, p, Eigen::Vector3d::UnitY(), ShakeParams{}),
+            shake_internal::kLinkForceCeiling);
+  ShakeParams weak;
+  weak.other_torque_nm = 0.2;
+  EXPECT_NEAR(shake_internal::LinkForceCap(h, one, left, p, Eigen::Vector3d::UnitX(), weak), 5.0, 1e-9);
+}
+
+TEST(ShakeLinks, BoxSqueezedWithAmpleFrictionHoldsWithEveryContactOnTheMesh) {
+  // squeeze 1.4 m (g + a) / mu = 5.2 N, carried by friction 2 mu (F/2) = 4.1 N > m g = 2 N
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), LinksParams(0.8));
+  ASSERT_EQ(r.phases.size(), 7u);
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
+  EXPECT_LT(r.outcome.slip_m, 0.005);
+  EXPECT_EQ(r.outcome.contacts_touching_at_end, 2);
+  EXPECT_EQ(r.outcome.collision_shape, "exact mesh");
+  EXPECT_LT(r.outcome.max_contact_offset_m, 1e-9);
+  EXPECT_NEAR(r.outcome.squeeze_n, 1.4 * 0.2 * (9.81 + 5) / 0.8, 1e-9);
+}
+
+TEST(ShakeLinks, BoxFallsWhereFrictionAtTheCappedSqueezeCannotCarryItsWeight) {
+  // 207 N asked, 70% of the 25 N cap given (17.5 N a pad): friction carries 1.75 N of 4.9 N
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), LinksParams(0.05));
+  EXPECT_NEAR(r.outcome.squeeze_n, 2 * 0.7 * 25, 1e-9);
+  EXPECT_FALSE(r.outcome.passed);
+  // along the pads' axis the normal force carries it, within the 25 N cap
+  EXPECT_FALSE(r.phases[0].fell_at_s);
+  EXPECT_FALSE(r.phases[1].fell_at_s);
+  EXPECT_TRUE(r.phases[2].fell_at_s);
+  EXPECT_EQ(r.outcome.failed_phase, "+y");
+  EXPECT_GT(r.outcome.slip_direction_H.y(), 0.9);
+}
+
+TEST(ShakeLinks, HeavierPartSlipsMoreAndOpenedOrOneSidedGraspsFall) {
+  const ShakeParams p = LinksParams(0.5);
+  // 0.2 kg held; 3 kg needs 2 mu F >= 29 N of a squeeze capped at 35 N: 17.5 N
+  const ShakeOutcome light = ShakeTest(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  const ShakeOutcome heavy = ShakeTest(PadHand(), PadGrasp(), BoxPart(3.0), p);
+  EXPECT_TRUE(light.passed) << light.verdict;
+  EXPECT_FALSE(heavy.passed) << heavy.verdict;
+  EXPECT_GT(heavy.slip_m, light.slip_m);
+  // pads 12 mm off the faces: an unloaded drive advances at most 70% of its 2 mm hold span
+  const ShakeReport opened = ShakeTestReport(PadHand(), OpenedPadGrasp(), BoxPart(0.2), p);
+  EXPECT_FALSE(opened.outcome.passed);
+  ASSERT_TRUE(opened.phases[0].fell_at_s);
+  EXPECT_EQ(opened.outcome.contacts_touching_at_end, 0);
+  // only the left pad touches: it pushes the hand away from the part, which leaves along +x
+  GraspResult one = PadGrasp();
+  one.joints << 0.0, 0.3;
+  one.contacts.pop_back();
+  const ShakeReport r = ShakeTestReport(PadHand(), one, BoxPart(0.2), p);
+  EXPECT_FALSE(r.outcome.passed);
+  EXPECT_EQ(r.outcome.failed_phase, "+x");
+  EXPECT_GT(r.outcome.slip_direction_H.x(), 0.9);
+}
+
 // ShakeGrasps on 1 and on 3 threads, expected bitwise equal and equal to one test per grasp;
 // returns the 1-thread reports.
 std::vector<ShakeReport> ExpectTheSameOnOneAndThreeThreads(const ShakeHands& hands,
@@ -299,6 +379,21 @@ TEST(ShakeTest, ShakesManyGraspsTheSameWhateverTheThreadCount) {
   // the grasp as planned holds; opened by 0.2 rad (8 mm off the face) it does not
   EXPECT_TRUE(one[0].outcome.passed) << one[0].outcome.verdict;
   EXPECT_FALSE(one[4].outcome.passed) << one[4].outcome.verdict;
+}
+
+TEST(ShakeLinks, ShakesManyGraspsTheSameWhateverTheThreadCount) {
+  std::vector<GraspResult> grasps;
+  for (int i = 0; i < 4; ++i) {
+    GraspResult g = PadGrasp();
+    g.id = i;
+    g.joints << -0.05 * i, 0.0;
+    grasps.push_back(g);
+  }
+  const std::vector<ShakeReport> one =
+      ExpectTheSameOnOneAndThreeThreads(PadHand(), grasps, BoxPart(0.3), LinksParams(0.5));
+  ASSERT_EQ(one.size(), grasps.size());
+  EXPECT_TRUE(one[0].outcome.passed) << one[0].outcome.verdict;
+  EXPECT_FALSE(one[3].outcome.passed) << one[3].outcome.verdict;  // 6 mm off the face
 }
 
 TEST(ShakeTest, RejectsJointsThatDoNotMatchTheHand) {
