@@ -99,6 +99,10 @@ void BM_Shake(benchmark::State& state) {
   ShakeParams p;
   p.mode = kModes[mode];
   p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
+  if (kModes[mode] == ShakeMode::kExactLinks) {
+    p.timestep_s = graspsim::planner::kLinksTimestep;
+    p.solver_iterations = graspsim::planner::kLinksSolverIterations;
+  }
   p.reference_collision = reference;
   p.stop_when_settled = !reference;
   int i = 0, passed = 0;
@@ -204,6 +208,23 @@ std::string Flag(int argc, char** argv, const std::string& name, const std::stri
   return fallback;
 }
 
+// --name=X as a number >= minimum (fallback when absent); throws naming the flag otherwise.
+double NumberFlag(int argc, char** argv, const std::string& name, double fallback, double minimum) {
+  const std::string text = Flag(argc, argv, name, "");
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value) || value < minimum)
+    throw std::runtime_error("--" + name + "=" + text + ": expected a number >= " +
+                             std::to_string(minimum));
+  return value;
+}
+
 // --name=N as a whole number >= minimum (fallback when absent); throws naming the flag otherwise.
 int IntFlag(int argc, char** argv, const std::string& name, int fallback, int minimum) {
   const std::string text = Flag(argc, argv, name, std::to_string(fallback));
@@ -273,12 +294,23 @@ int Agreement(int argc, char** argv) {
       if (modes.find(mode) == std::string::npos) continue;
       ShakeParams p = c.params;
       p.mode = kModes[m];
-      p.timestep_s = mode == "hull" ? graspsim::planner::kHullTimestep
-                                    : graspsim::planner::kExactTimestep;
+      p.timestep_s = mode == "hull"    ? graspsim::planner::kHullTimestep
+                     : mode == "links" ? graspsim::planner::kLinksTimestep
+                                       : graspsim::planner::kExactTimestep;
+      if (mode == "links") p.solver_iterations = graspsim::planner::kLinksSolverIterations;
       p.mu = c.request.quality.mu;
       const std::string dt = Flag(argc, argv, "dt", ""), iters = Flag(argc, argv, "iters", "");
       if (!dt.empty()) p.timestep_s = 1.0 / std::stod(dt);
       if (!iters.empty()) p.solver_iterations = std::stoi(iters);
+      // --torque_scale=X: every joint's torque cap times X (published maximal finger forces
+      // are about 3x the caps' human data); --grip_force=N: the squeeze at least N (then scaled
+      // to 70% of the caps like any squeeze): what holds when the hand grips harder
+      const double torque_scale = NumberFlag(argc, argv, "torque_scale", 1, 1e-3);
+      p.mcp_torque_nm *= torque_scale;
+      p.pip_torque_nm *= torque_scale;
+      p.dip_torque_nm *= torque_scale;
+      p.other_torque_nm *= torque_scale;
+      p.min_grip_force_n = std::max(p.min_grip_force_n, NumberFlag(argc, argv, "grip_force", 0, 0));
       // --reference=1: the implementation before the speed-up (Bullet's own collision
       // algorithms, every phase run to its end)
       if (Flag(argc, argv, "reference", "0") == "1") {

@@ -13,6 +13,13 @@ target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS} ${GRASP
 target_precompile_headers(graspsim_test_pch PUBLIC
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
 target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})
+# the fuzzers' coverage instrumentation (GRASPSIM_FUZZ: the sanitizer tree) is for the libraries
+# they call; the test programs need none (6% of a test unit's compile: planner_tests' first unit
+# 24.4 -> 23.0 s with clang 14)
+if(GRASPSIM_FUZZ)
+  target_compile_options(graspsim_test_pch PUBLIC
+    -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
+endif()
 if(GRASPSIM_TESTS_WERROR)
   target_compile_options(graspsim_test_pch PUBLIC -Werror)
 endif()

@@ -64,6 +64,13 @@ enum class ShakeMode { kExactMesh, kConvexHull, kExactLinks };
 inline constexpr double kHullTimestep = 1.0 / 480;
 /// The exact mode's time step (s): its drives are implicit joint motors.
 inline constexpr double kExactTimestep = 1.0 / 240;
+/// The links mode's time step (s) and solver iterations: its drives join bodies of different
+/// masses in Bullet's sequential-impulse solver, which converges only with both: at 1/240 s and
+/// 40 iterations (or 1/480 s and 100) the cylinder scene's 5 best grasps crept out of a hand
+/// with 100x the joint caps and a 300 N squeeze within 0.4-0.9 s; at 1/960 s and 200 they held
+/// with at most 0.3 mm of slip (README "Shake test").
+inline constexpr double kLinksTimestep = 1.0 / 960;
+inline constexpr int kLinksSolverIterations = 200;
 
 struct ShakeParams {
   ShakeMode mode = ShakeMode::kConvexHull;

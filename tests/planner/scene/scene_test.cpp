@@ -311,6 +311,14 @@ TEST(SceneShake, EachCollisionModeGetsItsOwnTimeStepUnlessTheSceneGivesOne) {
       Parse(Lines({kPart, "shake: {collision: exact, timestep_s: 0.001}"})).shake.params.timestep_s,
       0.001);
   EXPECT_EQ(Parse(Lines({kPart})).shake.params.mode, ShakeMode::kConvexHull);  // the default
+  // the links mode's solver needs a finer step and more iterations
+  const ShakeParams links = Parse(Lines({kPart, "shake: {collision: exact_links}"})).shake.params;
+  EXPECT_EQ(links.mode, ShakeMode::kExactLinks);
+  EXPECT_DOUBLE_EQ(links.timestep_s, kLinksTimestep);
+  EXPECT_EQ(links.solver_iterations, kLinksSolverIterations);
+  EXPECT_EQ(Parse(Lines({kPart, "shake: {collision: exact_links, solver_iterations: 50}"}))
+                .shake.params.solver_iterations,
+            50);
 }
 
 TEST(SceneUnits, SuffixedKeysKeepTheirOwnUnitWhateverTheSceneUnits) {

@@ -57,9 +57,13 @@ TEST(ShakeConcaveParts, ExactMeshKeepsEveryPlannedContactOnTheSurfaceWhereTheHul
     ShakeParams hull = exact;
     hull.mode = ShakeMode::kConvexHull;
     double hull_offset = 0;
-    for (const ShakeReport& rep : ShakeGrasps(hand, best, part, exact, 2)) {
-      EXPECT_EQ(rep.outcome.collision_shape, "exact mesh");
-      EXPECT_LT(rep.outcome.max_contact_offset_m, 0.5e-3) << c.name;
+    ShakeParams links = exact;  // the links mode collides with the same exact mesh
+    links.mode = ShakeMode::kExactLinks;
+    for (const ShakeParams& p : {exact, links}) {
+      for (const ShakeReport& rep : ShakeGrasps(hand, best, part, p, 2)) {
+        EXPECT_EQ(rep.outcome.collision_shape, "exact mesh");
+        EXPECT_LT(rep.outcome.max_contact_offset_m, 0.5e-3) << c.name;
+      }
     }
     for (const ShakeReport& rep : ShakeGrasps(hand, best, part, hull, 2))
       hull_offset = std::max(hull_offset, rep.outcome.max_contact_offset_m);

@@ -272,6 +272,8 @@ TEST(ShakeTest, IsDeterministic) {
 ShakeParams LinksParams(double mu) {
   ShakeParams p = FastParams(mu);
   p.mode = ShakeMode::kExactLinks;
+  p.timestep_s = kLinksTimestep;
+  p.solver_iterations = kLinksSolverIterations;
   return p;
 }
 
@@ -383,17 +385,21 @@ TEST(ShakeTest, ShakesManyGraspsTheSameWhateverTheThreadCount) {
 
 TEST(ShakeLinks, ShakesManyGraspsTheSameWhateverTheThreadCount) {
   std::vector<GraspResult> grasps;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 3; ++i) {
     GraspResult g = PadGrasp();
     g.id = i;
-    g.joints << -0.05 * i, 0.0;
+    g.joints << -0.075 * i, 0.0;
     grasps.push_back(g);
   }
+  // (at the exact mode's coarser step, which the pads' solver also holds: a quarter of the cost)
+  ShakeParams p = LinksParams(0.5);
+  p.timestep_s = kExactTimestep;
+  p.solver_iterations = 40;
   const std::vector<ShakeReport> one =
-      ExpectTheSameOnOneAndThreeThreads(PadHand(), grasps, BoxPart(0.3), LinksParams(0.5));
+      ExpectTheSameOnOneAndThreeThreads(PadHand(), grasps, BoxPart(0.3), p);
   ASSERT_EQ(one.size(), grasps.size());
   EXPECT_TRUE(one[0].outcome.passed) << one[0].outcome.verdict;
-  EXPECT_FALSE(one[3].outcome.passed) << one[3].outcome.verdict;  // 6 mm off the face
+  EXPECT_FALSE(one[2].outcome.passed) << one[2].outcome.verdict;  // 6 mm off the face
 }
 
 TEST(ShakeTest, RejectsJointsThatDoNotMatchTheHand) {
