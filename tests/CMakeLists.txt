@@ -48,7 +48,7 @@ option(GRASPSIM_CTEST_SHARDS "ctest runs each fast test program as a few shards,
 # -> NAME_slow; N (default 1): the fast program's shards under GRASPSIM_CTEST_SHARDS, about one
 # per 10 CPU s of its run under ASan+UBSan, so that ctest -j 2 keeps both cores busy to the end
 function(graspsim_tests folder name)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SHARDS" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SHARDS" "TSAN_FILES")
   set(libs ${arg_UNPARSED_ARGUMENTS})
   if(NOT arg_SHARDS)
     set(arg_SHARDS 1)
@@ -56,6 +56,12 @@ function(graspsim_tests folder name)
   file(GLOB all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   set(fast "")
   set(slow "")
+  # the ThreadSanitizer tree (scripts/test runs there only the tests that use threads) compiles
+  # only the files that hold them (TSAN_FILES, names in FOLDER) when the folder lists them
+  if(GRASPSIM_TSAN AND arg_TSAN_FILES)
+    list(TRANSFORM arg_TSAN_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/)
+    set(all ${arg_TSAN_FILES})
+  endif()
   foreach(src ${all})
     if(src MATCHES "_slow_test\\.cpp$")
       list(APPEND slow ${src})
@@ -104,10 +110,13 @@ function(graspsim_tests folder name)
   endforeach()
 endfunction()
 
-graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET SHARDS 2)  # Bullet: one test checks its globals
+graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET SHARDS 2
+  TSAN_FILES collision_world_test.cpp dynamics_world_test.cpp feasibility_test.cpp
+             mesh_orientation_test.cpp parallel_test.cpp)  # Bullet: one test checks its globals
 graspsim_tests(hand hand_tests graspsim::hand SHARDS 2)
 graspsim_tests(planner/quality quality_tests graspsim::quality)
-graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json SHARDS 3)
+graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json SHARDS 3
+  TSAN_FILES diagnosis_test.cpp plan_test.cpp sampling_test.cpp two_hands_test.cpp)
 graspsim_tests(planner/shake shake_tests graspsim::shake)
 graspsim_tests(planner/render render_tests graspsim::render SHARDS 2)
 graspsim_tests(planner/scene scene_tests graspsim::scene)
