@@ -19,6 +19,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "hand/hand_model.h"
@@ -208,37 +209,31 @@ std::string Flag(int argc, char** argv, const std::string& name, const std::stri
   return fallback;
 }
 
-// --name=X as a number >= minimum (fallback when absent); throws naming the flag otherwise.
-double NumberFlag(int argc, char** argv, const std::string& name, double fallback, double minimum) {
+// --name=V as a number >= minimum (fallback when absent; T = int: a whole number); throws naming
+// the flag otherwise.
+template <typename T>
+T NumberFlag(int argc, char** argv, const std::string& name, T fallback, T minimum) {
   const std::string text = Flag(argc, argv, name, "");
   if (text.empty()) return fallback;
   std::size_t used = 0;
-  double value = 0;
+  T value = 0;
   try {
-    value = std::stod(text, &used);
+    if constexpr (std::is_integral_v<T>)
+      value = std::stoi(text, &used);
+    else
+      value = std::stod(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(value) || value < minimum)
-    throw std::runtime_error("--" + name + "=" + text + ": expected a number >= " +
+  if (used == 0 || used != text.size() || !std::isfinite(static_cast<double>(value)) || value < minimum)
+    throw std::runtime_error("--" + name + "=" + text + ": expected a " +
+                             (std::is_integral_v<T> ? "whole number" : "number") + " >= " +
                              std::to_string(minimum));
   return value;
 }
 
-// --name=N as a whole number >= minimum (fallback when absent); throws naming the flag otherwise.
 int IntFlag(int argc, char** argv, const std::string& name, int fallback, int minimum) {
-  const std::string text = Flag(argc, argv, name, std::to_string(fallback));
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || value < minimum)
-    throw std::runtime_error("--" + name + "=" + text + ": expected a whole number >= " +
-                             std::to_string(minimum));
-  return value;
+  return NumberFlag<int>(argc, argv, name, fallback, minimum);
 }
 
 // For each case: plan 200 samples, shake the best `top` usable grasps and `rejected` samples
@@ -305,12 +300,12 @@ int Agreement(int argc, char** argv) {
       // --torque_scale=X: every joint's torque cap times X (published maximal finger forces
       // are about 3x the caps' human data); --grip_force=N: the squeeze at least N (then scaled
       // to 70% of the caps like any squeeze): what holds when the hand grips harder
-      const double torque_scale = NumberFlag(argc, argv, "torque_scale", 1, 1e-3);
+      const double torque_scale = NumberFlag<double>(argc, argv, "torque_scale", 1, 1e-3);
       p.mcp_torque_nm *= torque_scale;
       p.pip_torque_nm *= torque_scale;
       p.dip_torque_nm *= torque_scale;
       p.other_torque_nm *= torque_scale;
-      p.min_grip_force_n = std::max(p.min_grip_force_n, NumberFlag(argc, argv, "grip_force", 0, 0));
+      p.min_grip_force_n = std::max(p.min_grip_force_n, NumberFlag<double>(argc, argv, "grip_force", 0, 0));
       // --reference=1: the implementation before the speed-up (Bullet's own collision
       // algorithms, every phase run to its end)
       if (Flag(argc, argv, "reference", "0") == "1") {

@@ -12,6 +12,9 @@
 // torque-limited position servo (the joint's strength, from published human data), squeezing
 // with the force a person would use for the part's weight; the skin's contacts are soft (they
 // resist turning about their normal).
+// Links mode (opt-in): the exact mesh and the moving hand too, but each contact link is a body of
+// its own on three linear drives from the palm, each capped by the finger's joint torques through
+// J^T at the contact (no joint chain in the solver; 1/960 s and 200 iterations, kLinksTimestep).
 // Hull mode (the default and reference, the implementation before issue 11): the part is a dynamic convex
 // hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
