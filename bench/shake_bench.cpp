@@ -119,7 +119,10 @@ void BM_Shake(benchmark::State& state) {
       SimulatedSeconds(p) * i, benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_Shake)->ArgNames({"mode", "reference"})->ArgsProduct({{0, 1, 2}, {1, 0}})
+// (the links mode without its reference: Bullet's own collision at the links mode's 1/960 s
+// would take about 2 CPU min a grasp; at 1/240 s it was 10.8x slower than the fast path)
+BENCHMARK(BM_Shake)->ArgNames({"mode", "reference"})
+    ->Args({0, 1})->Args({0, 0})->Args({1, 1})->Args({1, 0})->Args({2, 0})
     ->Unit(benchmark::kMillisecond)->Iterations(kGrasps);
 
 class TableReporter : public benchmark::ConsoleReporter {
