@@ -1,5 +1,6 @@
 // The shake test's speed in each mode (exact: static exact mesh, hand driven at its joints;
-// hull: dynamic convex hull, sprung contact links), each against Bullet's own collision
+// hull: dynamic convex hull, sprung contact links; links: exact mesh, contact links on drives
+// capped through J^T), each (but links) against Bullet's own collision
 // algorithms (ShakeParams::reference_collision: the implementation before issue 11's speed-up),
 // side by side in one run: the human hand's best Spherical Grip grasps of a sphere of ~20k
 // triangles (r = 4 cm, 0.2 kg). Each iteration shakes one grasp through the whole default test
@@ -90,7 +91,6 @@ std::map<std::pair<int, int>, double>& CpuPerGrasp() {
 
 void BM_Shake(benchmark::State& state) {
   const int mode = static_cast<int>(state.range(0));
-  const bool hull = kModes[mode] == ShakeMode::kConvexHull;
   const bool reference = state.range(1) != 0;
   const Setup& s = Get();
   if (s.grasps.empty()) {
@@ -99,11 +99,8 @@ void BM_Shake(benchmark::State& state) {
   }
   ShakeParams p;
   p.mode = kModes[mode];
-  p.timestep_s = hull ? graspsim::planner::kHullTimestep : graspsim::planner::kExactTimestep;
-  if (kModes[mode] == ShakeMode::kExactLinks) {
-    p.timestep_s = graspsim::planner::kLinksTimestep;
-    p.solver_iterations = graspsim::planner::kLinksSolverIterations;
-  }
+  p.timestep_s = graspsim::planner::DefaultTimestep(p.mode);
+  p.solver_iterations = graspsim::planner::DefaultSolverIterations(p.mode);
   p.reference_collision = reference;
   p.stop_when_settled = !reference;
   int i = 0, passed = 0;
@@ -242,7 +239,8 @@ int IntFlag(int argc, char** argv, const std::string& name, int fallback, int mi
 // For each case: plan 200 samples, shake the best `top` usable grasps and `rejected` samples
 // rejected as not force closure with >= 3 contacts, and count how often "epsilon > 0" and
 // "passes" agree. One table row per case and mode; with --csv=FILE one line per grasp.
-// --modes=exact,hull picks the modes (default exact). --strips=DIR writes the shake strip
+// --modes=exact,hull,links picks the modes (default exact); --torque_scale=X and --grip_force=N
+// give the hand X times the joint caps and a squeeze of at least N. --strips=DIR writes the shake strip
 // (planner/render/shake_strip.h) of the first --strips_per=N (default 2) disagreements of each
 // kind (force closure that fails, non-closure that passes) per case and mode into DIR as
 // <case>_<mode>_<fc|nfc>_<pass|fail>_id<id>.png (recording the strip's moments changes no outcome).
@@ -292,10 +290,8 @@ int Agreement(int argc, char** argv) {
       if (modes.find(mode) == std::string::npos) continue;
       ShakeParams p = c.params;
       p.mode = kModes[m];
-      p.timestep_s = mode == "hull"    ? graspsim::planner::kHullTimestep
-                     : mode == "links" ? graspsim::planner::kLinksTimestep
-                                       : graspsim::planner::kExactTimestep;
-      if (mode == "links") p.solver_iterations = graspsim::planner::kLinksSolverIterations;
+      p.timestep_s = graspsim::planner::DefaultTimestep(p.mode);
+      p.solver_iterations = graspsim::planner::DefaultSolverIterations(p.mode);
       p.mu = c.request.quality.mu;
       const std::string dt = Flag(argc, argv, "dt", ""), iters = Flag(argc, argv, "iters", "");
       if (!dt.empty()) p.timestep_s = 1.0 / std::stod(dt);

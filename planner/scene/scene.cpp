@@ -441,11 +441,9 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
         ctx, *x, {{"exact", ShakeMode::kExactMesh}, {"hull", ShakeMode::kConvexHull},
                    {"exact_links", ShakeMode::kExactLinks}});
     if (!s.Get("timestep_s"))
-      k.params.timestep_s = k.params.mode == ShakeMode::kConvexHull   ? kHullTimestep
-                            : k.params.mode == ShakeMode::kExactLinks ? kLinksTimestep
-                                                                      : kExactTimestep;
-    if (k.params.mode == ShakeMode::kExactLinks && !s.Get("solver_iterations"))
-      k.params.solver_iterations = kLinksSolverIterations;
+      k.params.timestep_s = DefaultTimestep(k.params.mode);
+    if (!s.Get("solver_iterations"))
+      k.params.solver_iterations = DefaultSolverIterations(k.params.mode);
   }
   if (auto x = s.Get("solver_iterations")) k.params.solver_iterations = PositiveInt(ctx, *x, 1000);
   if (auto x = s.Get("grip_safety")) {

@@ -75,6 +75,7 @@ inline constexpr double kExactTimestep = 1.0 / 240;
 inline constexpr double kLinksTimestep = 1.0 / 960;
 inline constexpr int kLinksSolverIterations = 200;
 
+
 struct ShakeParams {
   ShakeMode mode = ShakeMode::kConvexHull;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
@@ -147,6 +148,17 @@ struct ShakeParams {
   /// Its slip and angle are then the largest until that moment. The oscillation runs in full.
   bool stop_when_settled = true;
 };
+
+/// A mode's own step and solver iterations (above; the other modes keep ShakeParams' 40), for a
+/// scene or bench that names the mode only.
+inline double DefaultTimestep(ShakeMode mode) {
+  return mode == ShakeMode::kConvexHull   ? kHullTimestep
+         : mode == ShakeMode::kExactLinks ? kLinksTimestep
+                                          : kExactTimestep;
+}
+inline int DefaultSolverIterations(ShakeMode mode) {
+  return mode == ShakeMode::kExactLinks ? kLinksSolverIterations : ShakeParams{}.solver_iterations;
+}
 
 /// One gravity phase of the test, in the order run: "+x", "-x", "+y", "-y", "+z", "-z" (palm
 /// axes), then "oscillate".

@@ -66,6 +66,44 @@ bool IsAncestorOrSelf(const hand::HandModel& hand, int ancestor, int link) {
   return false;
 }
 
+// Exact and links modes: the squeeze a person would use (ShakeParams::grip_safety), N.
+double GripForce(const PreparedPart& part, const ShakeParams& p) {
+  const double load = p.gravity + p.amplitude;
+  return std::max(p.min_grip_force_n, p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
+}
+
+// The sum of the contact links' balanced squeeze forces along their push directions (every hand).
+double NormalSum(const PreparedGrasp& grasp) {
+  double sum = 0;
+  for (const PreparedHand& h : grasp.hands)
+    for (const ContactLink& c : h.links) sum += c.f_W.dot(c.u_W);
+  return sum;
+}
+
+// A frame at `origin` whose x axis is the unit push direction u (y, z: any tangents).
+Isometry3d PushFrame(const Vector3d& u, const Vector3d& origin) {
+  Vector3d a = u.cross(Vector3d::UnitX());
+  if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
+  Isometry3d X = Isometry3d::Identity();
+  X.linear().col(0) = u;
+  X.linear().col(1) = a.normalized();
+  X.linear().col(2) = u.cross(a.normalized());
+  X.translation() = origin;
+  return X;
+}
+
+// Exact and links modes: a hand body's surface. The soft contact's torsional friction is
+// 2/3 mu a; Bullet combines spinning friction as spin_A friction_B + spin_B friction_A
+// (btManifoldResult::calculateCombinedSpinningFriction), so the hand carries the patch's lever
+// 2/3 a with friction 1 and the part mu with spinning friction 0 (with mu on both sides the
+// lever was mu (1 + 2/3 a) = 0.50 m, 300x the patch).
+void SetHandSurface(sim::BodyParams& b, const ShakeParams& p) {
+  b.friction = 1;  // the contact's friction is the product: the part's mu
+  b.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
+  b.group = kHandGroup;
+  b.mask = kPartGroup;
+}
+
 }  // namespace
 
 double JointTorqueLimit(const std::string& joint, const ShakeParams& p) {
@@ -127,10 +165,7 @@ std::vector<double> BoneMasses(const hand::HandModel& hand, const std::vector<in
 Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                   const ShakeParams& p) {
   Rig rig;
-  // the soft contact's torsional friction, 2/3 mu a: Bullet combines spinning friction as
-  // spin_A friction_B + spin_B friction_A (btManifoldResult::calculateCombinedSpinningFriction),
-  // so the hand carries the patch's lever 2/3 a with friction 1 and the part mu with spinning
-  // friction 0 (with mu on both sides the lever was mu (1 + 2/3 a) = 0.50 m, 300x the patch)
+  // the part's side of the soft contact (SetHandSurface)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
                                  kHandGroup, 0.0);
   // per hand: the owners and bone masses; the palms carry the rest (the hands weigh the part)
@@ -145,12 +180,8 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   const double palm_mass = part.mass - links_mass;
 
   // squeeze forces of the contact links of every hand (N, W), balanced together
-  double normal_sum = 0;
-  for (const PreparedHand& h : grasp.hands)
-    for (const ContactLink& c : h.links) normal_sum += c.f_W.dot(c.u_W);
-  const double load = p.gravity + p.amplitude;
-  rig.squeeze_n = std::max(p.min_grip_force_n,
-                           p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
+  const double normal_sum = NormalSum(grasp);
+  rig.squeeze_n = GripForce(part, p);
   // the torque of hand h's squeeze about the joint of its link l at rig.squeeze_n (J^T f over
   // the contacts distal to it)
   const auto squeeze_torque = [&](const PreparedHand& h, int l) {
@@ -183,10 +214,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   a.base.X_WB = part.X_WB;
   a.base.mass = palm_mass;
   a.base.inertia_B = part.principal_inertia * (palm_mass / part.mass);
-  a.base.friction = 1;  // the contact's friction is the product: the part's mu
-  a.base.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
-  a.base.group = kHandGroup;
-  a.base.mask = kPartGroup;
+  SetHandSurface(a.base, p);
   std::vector<std::vector<int>> indices;  // articulation link of hand h's link l (-1: the base)
   for (std::size_t h = 0; h < grasp.hands.size(); ++h) {
     const PreparedHand& ph = grasp.hands[h];
@@ -282,7 +310,7 @@ double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int 
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                   const ShakeParams& p) {
   Rig rig;
-  // the soft contact's torsional friction as in the exact mode (BuildExactRig)
+  // the part's side of the soft contact (SetHandSurface)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
                                  kHandGroup, 0.0);
   // the contact links' drive frames (x: the push direction), caps and masses
@@ -291,16 +319,10 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     Isometry3d X_WJ = Isometry3d::Identity();
     Vector3d cap = Vector3d::Zero();      // N, along x, y, z of J
     Vector3d squeeze = Vector3d::Zero();  // N, J, before the fit
-    double mass = 0;
   };
   std::vector<LinkDrive> drives;
-  double normal_sum = 0;
-  for (const PreparedHand& h : grasp.hands)
-    for (const ContactLink& c : h.links) normal_sum += c.f_W.dot(c.u_W);
-  const double load = p.gravity + p.amplitude;
-  const double squeeze = std::max(p.min_grip_force_n,
-                                  p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
-  double links_mass = 0;
+  const double normal_sum = NormalSum(grasp);
+  const double squeeze = GripForce(part, p);
   for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
     const PreparedHand& h = grasp.hands[hi];
     const std::vector<int> sharing = DistalContactLinks(h);
@@ -309,12 +331,7 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
       LinkDrive d;
       d.hand = static_cast<int>(hi);
       d.link = c.link;
-      Vector3d a = c.u_W.cross(Vector3d::UnitX());
-      if (a.norm() < 0.1) a = c.u_W.cross(Vector3d::UnitY());
-      d.X_WJ.linear().col(0) = c.u_W;
-      d.X_WJ.linear().col(1) = a.normalized();
-      d.X_WJ.linear().col(2) = c.u_W.cross(a.normalized());
-      d.X_WJ.translation() = c.p_W;
+      d.X_WJ = PushFrame(c.u_W, c.p_W);
       for (int k = 0; k < 3; ++k)  // (a joint whose cap is 0 still holds a little)
         d.cap[k] = std::max(1e-3, LinkForceCap(h, sharing, c.link, c.p_W, d.X_WJ.linear().col(k), p));
       d.squeeze = d.X_WJ.linear().transpose() * (squeeze / normal_sum * c.f_W);
@@ -325,10 +342,8 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // the sequential-impulse solver's sake, which converges poorly on a joint between bodies of
   // very different masses (a 7 g pad on a 0.19 kg palm let a box slide 10 mm under 1.5 g where
   // 30 g pads held it within 0.2 mm, measured)
-  for (LinkDrive& d : drives) {
-    d.mass = part.mass * std::min(kLinkMassShare, 0.5 / static_cast<double>(drives.size()));
-    links_mass += d.mass;
-  }
+  const double link_mass =
+      part.mass * std::min(kLinkMassShare, 0.5 / static_cast<double>(std::max<std::size_t>(1, drives.size())));
   // the squeeze scaled as a whole so that no drive needs more than kSqueezeCapShare of its cap
   double fit = 1;
   for (const LinkDrive& d : drives)
@@ -352,12 +367,11 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     }
   }
   palm.X_WB = part.X_WB;
+  double links_mass = 0;  // (summed, not multiplied: the same bits as the measured runs)
+  for (std::size_t i = 0; i < drives.size(); ++i) links_mass += link_mass;
   palm.mass = part.mass - links_mass;
   palm.inertia_B = part.principal_inertia * (palm.mass / part.mass);
-  palm.friction = 1;  // the contact's friction is the product: the part's mu
-  palm.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
-  palm.group = kHandGroup;
-  palm.mask = kPartGroup;
+  SetHandSurface(palm, p);
   rig.palm = world.AddBody(palm);
   rig.hand_bodies.push_back(rig.palm);
   for (const PreparedHand& h : grasp.hands) rig.link_body.emplace_back(h.model->num_links(), rig.palm);
@@ -367,12 +381,9 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     sim::BodyParams b;
     for (const hand::LinkShape& s : h.model->links()[d.link].shapes) b.shapes.push_back({s.shape, s.X_LS});
     b.X_WB = h.X_WL[d.link];
-    b.mass = d.mass;
+    b.mass = link_mass;
     b.inertia_B = BoxInertia(b.shapes, b.mass);
-    b.friction = 1;
-    b.spinning_friction = 2.0 / 3.0 * p.contact_patch_radius_m;
-    b.group = kHandGroup;
-    b.mask = kPartGroup;
+    SetHandSurface(b, p);
     const int body = world.AddBody(b);
     rig.link_body[d.hand][d.link] = body;
     rig.hand_bodies.push_back(body);
@@ -430,16 +441,10 @@ Rig BuildHullRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const Pr
       const int body = world.AddBody(b);
       link_body[li] = body;
       // constraint frame F at the link origin, x along the push direction
-      const Vector3d u = it->u_W;
-      Vector3d a = u.cross(Vector3d::UnitX());
-      if (a.norm() < 0.1) a = u.cross(Vector3d::UnitY());
       sim::JointParams j;
       j.parent = -1;
       j.child = body;
-      j.X_WJ.linear().col(0) = u;
-      j.X_WJ.linear().col(1) = a.normalized();
-      j.X_WJ.linear().col(2) = u.cross(a.normalized());
-      j.X_WJ.translation() = h.X_WL[li].translation();
+      j.X_WJ = PushFrame(it->u_W, h.X_WL[li].translation());
       const double d = p.squeeze_depth_m;
       sim::JointAxis& x = j.axes[0];
       x.lower = -3 * d;  // yields up to 3 d (then stops), advances up to 2 d
