@@ -74,7 +74,16 @@ endif()
 # UBSan's object-size check (accesses beyond the object size the compiler can prove) is left to
 # ASan, which checks every heap, stack and global access at run time: it cost 13% of the
 # sanitizer tree's compile time (the shake library's unit: 31.1 -> 26.9 s with clang 14)
-set(GRASPSIM_UBSAN_OPTIONS -fno-sanitize-recover=undefined -fno-sanitize=object-size)
+# So are three checks that clang puts at nearly every memory access and pointer step, which in
+# Eigen's and Bullet's inlined code is most of a unit: null (ASan reports any load or store
+# through a null pointer, as a SEGV with its stack), alignment and pointer-overflow. They cost
+# 30% of that unit's compile (25.9 -> 18.1 s, clang 14, -O2). The mesh pre-check, the one file
+# that walks the bytes of untrusted files, keeps all three (GRASPSIM_UBSAN_FULL_FILES); the
+# rest of UBSan (integer overflow, shifts, float-to-int casts, bounds of fixed arrays, enums,
+# bools, vptr, missing returns, division by zero) stays on everywhere.
+set(GRASPSIM_UBSAN_OPTIONS -fno-sanitize-recover=undefined
+    -fno-sanitize=object-size,null,alignment,pointer-overflow)
+set(GRASPSIM_UBSAN_FULL_FILES sim/mesh_precheck.cpp)
 if(GRASPSIM_SANITIZE)
   # -O2 (ASan wants -O1 or more): at -O1 clang leaves Eigen's small evaluator functions out of
   # line, and the instrumented tests spend their time in calls; -O2 ran planner_tests in 32.8
@@ -85,6 +94,13 @@ if(GRASPSIM_SANITIZE)
   add_compile_options(-O2 ${GRASPSIM_SANITIZER_DEBUG} -fsanitize=address,undefined
                       -fno-omit-frame-pointer ${GRASPSIM_UBSAN_OPTIONS})
   add_link_options(-fsanitize=address,undefined)
+  # Glue code (the test programs, the CLI) at -O0 here: its run time is spent in the libraries,
+  # which keep -O2, and -O0 about halves its compile (the test programs' units 164 -> 94 s, the
+  # CLI's 43 -> 18 s; the nine fast programs other than planner_tests ran in 83.9 instead of
+  # 78.4 s, clang 14). The sanitizers check -O0 code at least as
+  # closely: no access is optimised away. Test programs whose own code does heavy work (a
+  # brute-force oracle) ask for the libraries' level: OPTIMIZED in tests/CMakeLists.txt.
+  list(APPEND GRASPSIM_GLUE_OPTIONS -O0)
 endif()
 
 if(GRASPSIM_TSAN)
@@ -143,6 +159,13 @@ foreach(f ${GRASPSIM_UNITY_SKIP_LIBS})
   get_filename_component(d ${f} DIRECTORY)
   set_source_files_properties(${f} DIRECTORY ${d} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endforeach()
+if(GRASPSIM_SANITIZE OR GRASPSIM_FUZZ)
+  foreach(f ${GRASPSIM_UBSAN_FULL_FILES})
+    get_filename_component(d ${f} DIRECTORY)
+    set_source_files_properties(${f} DIRECTORY ${d} PROPERTIES
+      COMPILE_OPTIONS "-fsanitize=null,alignment,pointer-overflow")
+  endforeach()
+endif()
 # g++'s -Wsubobject-linkage flags a class with a member of a file-local type when the file is
 # #included, which in a unity batch every file is: no ODR hazard there (one unit, one class).
 if(GRASPSIM_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

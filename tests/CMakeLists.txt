@@ -6,22 +6,33 @@
 include(GoogleTest)
 set(GRASPSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
-add_library(graspsim_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
-target_link_libraries(graspsim_test_pch PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
-# every test program inherits the glue level (the precompiled header must share its flags)
-target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_GLUE_OPTIONS} ${GRASPSIM_UNITY_OPTIONS})
-target_precompile_headers(graspsim_test_pch PUBLIC
-  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
-target_compile_options(graspsim_test_pch PUBLIC ${GRASPSIM_PCH_OPTIONS})
-# the fuzzers' coverage instrumentation (GRASPSIM_FUZZ: the sanitizer tree) is for the libraries
-# they call; the test programs need none (6% of a test unit's compile: planner_tests' first unit
-# 24.4 -> 23.0 s with clang 14)
-if(GRASPSIM_FUZZ)
-  target_compile_options(graspsim_test_pch PUBLIC
-    -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
-endif()
-if(GRASPSIM_TESTS_WERROR)
-  target_compile_options(graspsim_test_pch PUBLIC -Werror)
+# graspsim_test_pch(NAME OPTIONS...): a precompiled GoogleTest, Eigen and standard library for
+# test programs compiled with OPTIONS (a program and its precompiled header share their flags)
+function(graspsim_test_pch name)
+  add_library(${name} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/pch.cpp)
+  target_link_libraries(${name} PUBLIC GTest::gtest GTest::gmock Eigen3::Eigen)
+  target_compile_options(${name} PUBLIC ${ARGN} ${GRASPSIM_UNITY_OPTIONS})
+  target_precompile_headers(${name} PUBLIC
+    <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry> <string> <vector>)
+  target_compile_options(${name} PUBLIC ${GRASPSIM_PCH_OPTIONS})
+  # the fuzzers' coverage instrumentation (GRASPSIM_FUZZ: the sanitizer tree) is for the
+  # libraries they call; the test programs need none (6% of a test unit's compile:
+  # planner_tests' first unit 24.4 -> 23.0 s with clang 14)
+  if(GRASPSIM_FUZZ)
+    target_compile_options(${name} PUBLIC
+      -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
+  endif()
+  if(GRASPSIM_TESTS_WERROR)
+    target_compile_options(${name} PUBLIC -Werror)
+  endif()
+endfunction()
+# every test program compiles at the glue level (-O1 in Release, -O0 in the sanitizer tree) ...
+graspsim_test_pch(graspsim_test_pch ${GRASPSIM_GLUE_OPTIONS})
+# ... except, in the sanitizer tree, those marked OPTIMIZED, at the libraries' -O2: their test
+# code does heavy work of its own (planner_tests' brute-force gap between two hands took
+# 51 s instead of 0.65 s at -O0 under ASan)
+if(GRASPSIM_SANITIZE)
+  graspsim_test_pch(graspsim_test_pch_optimized)
 endif()
 
 # Test files compiled on their own, not in a unity batch: their file-local helpers (kScenes,
@@ -44,11 +55,16 @@ set_source_files_properties(${GRASPSIM_UNITY_SKIP} PROPERTIES SKIP_UNITY_BUILD_I
 # programs (measured at c487cad). Off by default: `ctest -R NAME` then picks single cases.
 option(GRASPSIM_CTEST_SHARDS "ctest runs each fast test program as a few shards, not a process per case" OFF)
 
-# graspsim_tests(FOLDER NAME LIBS... [SHARDS N]): FOLDER/*_test.cpp -> NAME (fast), *_slow_test.cpp
-# -> NAME_slow; N (default 1): the fast program's shards under GRASPSIM_CTEST_SHARDS, about one
-# per 10 CPU s of its run under ASan+UBSan, so that ctest -j 2 keeps both cores busy to the end
+# graspsim_tests(FOLDER NAME LIBS... [SHARDS N] [OPTIMIZED]): FOLDER/*_test.cpp -> NAME (fast),
+# *_slow_test.cpp -> NAME_slow; N (default 1): the fast program's shards under
+# GRASPSIM_CTEST_SHARDS, about one per 10 CPU s of its run under ASan+UBSan, so that ctest -j 2
+# keeps both cores busy to the end; OPTIMIZED: compiled at -O2 in the sanitizer tree too
 function(graspsim_tests folder name)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SHARDS" "TSAN_FILES")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "OPTIMIZED" "SHARDS" "TSAN_FILES")
+  set(pch graspsim_test_pch)
+  if(arg_OPTIMIZED AND TARGET graspsim_test_pch_optimized)
+    set(pch graspsim_test_pch_optimized)
+  endif()
   set(libs ${arg_UNPARSED_ARGUMENTS})
   if(NOT arg_SHARDS)
     set(arg_SHARDS 1)
@@ -79,8 +95,8 @@ function(graspsim_tests folder name)
       set(target ${name}_slow)
     endif()
     add_executable(${target} ${${kind}})
-    target_link_libraries(${target} PRIVATE ${libs} graspsim_test_pch GTest::gtest_main)
-    target_precompile_headers(${target} REUSE_FROM graspsim_test_pch)
+    target_link_libraries(${target} PRIVATE ${libs} ${pch} GTest::gtest_main)
+    target_precompile_headers(${target} REUSE_FROM ${pch})
     # a folder's test files compile a few at a time as one unit (CMake's unity build): most of
     # a test file's compile time is parsing the same library headers
     set_target_properties(${target} PROPERTIES UNITY_BUILD ${GRASPSIM_UNITY_BUILD}
@@ -115,7 +131,7 @@ graspsim_tests(sim sim_tests graspsim::sim PkgConfig::BULLET SHARDS 2
              mesh_orientation_test.cpp parallel_test.cpp)  # Bullet: one test checks its globals
 graspsim_tests(hand hand_tests graspsim::hand SHARDS 2)
 graspsim_tests(planner/quality quality_tests graspsim::quality)
-graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json SHARDS 3
+graspsim_tests(planner planner_tests graspsim::planner nlohmann_json::nlohmann_json SHARDS 3 OPTIMIZED
   TSAN_FILES diagnosis_test.cpp plan_test.cpp sampling_test.cpp two_hands_test.cpp)
 graspsim_tests(planner/shake shake_tests graspsim::shake)
 graspsim_tests(planner/render render_tests graspsim::render SHARDS 2)
