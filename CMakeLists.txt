@@ -99,7 +99,8 @@ if(GRASPSIM_SANITIZE)
   # CLI's 43 -> 18 s; the nine fast programs other than planner_tests ran in 83.9 instead of
   # 78.4 s, clang 14). The sanitizers check -O0 code at least as
   # closely: no access is optimised away. Test programs whose own code does heavy work (a
-  # brute-force oracle) ask for the libraries' level: OPTIMIZED in tests/CMakeLists.txt.
+  # brute-force oracle) ask for the libraries' level: OPTIMIZED in tests/CMakeLists.txt. The
+  # same in the ThreadSanitizer tree (below).
   list(APPEND GRASPSIM_GLUE_OPTIONS -O0)
 endif()
 
@@ -108,6 +109,7 @@ if(GRASPSIM_TSAN)
     message(FATAL_ERROR "GRASPSIM_TSAN cannot be combined with GRASPSIM_SANITIZE or GRASPSIM_FUZZ")
   endif()
   add_compile_options(-O1 -fsanitize=thread -fno-omit-frame-pointer ${GRASPSIM_SANITIZER_DEBUG})
+  list(APPEND GRASPSIM_GLUE_OPTIONS -O0)
   # sim/parallel.h runs its workers on std::threads (TSan cannot see into the uninstrumented libtbb)
   add_compile_definitions(GRASPSIM_TSAN)
   add_link_options(-fsanitize=thread)

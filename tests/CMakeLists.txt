@@ -26,12 +26,12 @@ function(graspsim_test_pch name)
     target_compile_options(${name} PUBLIC -Werror)
   endif()
 endfunction()
-# every test program compiles at the glue level (-O1 in Release, -O0 in the sanitizer tree) ...
+# every test program compiles at the glue level (-O1 in Release, -O0 in the sanitizer trees) ...
 graspsim_test_pch(graspsim_test_pch ${GRASPSIM_GLUE_OPTIONS})
-# ... except, in the sanitizer tree, those marked OPTIMIZED, at the libraries' -O2: their test
+# ... except, in the sanitizer trees, those marked OPTIMIZED, at the libraries' level: their test
 # code does heavy work of its own (planner_tests' brute-force gap between two hands took
 # 51 s instead of 0.65 s at -O0 under ASan)
-if(GRASPSIM_SANITIZE)
+if(GRASPSIM_SANITIZE OR GRASPSIM_TSAN)
   graspsim_test_pch(graspsim_test_pch_optimized)
 endif()
 
@@ -58,7 +58,8 @@ option(GRASPSIM_CTEST_SHARDS "ctest runs each fast test program as a few shards,
 # graspsim_tests(FOLDER NAME LIBS... [SHARDS N] [OPTIMIZED]): FOLDER/*_test.cpp -> NAME (fast),
 # *_slow_test.cpp -> NAME_slow; N (default 1): the fast program's shards under
 # GRASPSIM_CTEST_SHARDS, about one per 10 CPU s of its run under ASan+UBSan, so that ctest -j 2
-# keeps both cores busy to the end; OPTIMIZED: compiled at -O2 in the sanitizer tree too
+# keeps both cores busy to the end; OPTIMIZED: compiled at the libraries' level in the sanitizer
+# trees too
 function(graspsim_tests folder name)
   cmake_parse_arguments(PARSE_ARGV 2 arg "OPTIMIZED" "SHARDS" "TSAN_FILES")
   set(pch graspsim_test_pch)
