@@ -164,13 +164,7 @@ std::vector<Vector3d> BalancedSqueeze(const std::vector<Vector3d>& u, const std:
     A.block<3, 3>(3, 3 * i) = cross;
   }
   const Eigen::MatrixXd H = A.transpose() * A;
-  // the step 1/L: L the largest eigenvalue of H, which is that of the 6x6 A A^T (the same
-  // nonzero eigenvalues), symmetric: the small symmetric solver, not the general one of 3n x 3n
-  const Eigen::Matrix<double, 6, 6> AAt = A * A.transpose();
-  const double L = std::max(
-      1e-12, Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(AAt, Eigen::EigenvaluesOnly)
-                 .eigenvalues()
-                 .maxCoeff());
+  const double L = std::max(1e-12, H.eigenvalues().real().maxCoeff());
   const double mu_s = 0.5 * mu;
   Eigen::VectorXd f(3 * n);
   for (int i = 0; i < n; ++i) f.segment<3>(3 * i) = u[i];
