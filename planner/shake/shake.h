@@ -75,7 +75,6 @@ inline constexpr double kExactTimestep = 1.0 / 240;
 inline constexpr double kLinksTimestep = 1.0 / 960;
 inline constexpr int kLinksSolverIterations = 200;
 
-
 struct ShakeParams {
   ShakeMode mode = ShakeMode::kConvexHull;
   double duration_s = 1.0;        ///< hold time per gravity direction (after settling)
