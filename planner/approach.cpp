@@ -67,37 +67,6 @@ SurfacePoint NearestSurfacePoint(const sim::TriangleMesh& mesh_M, const Eigen::I
   return out;
 }
 
-std::vector<std::vector<int>> VertexTriangles(const sim::TriangleMesh& mesh_M) {
-  std::vector<std::vector<int>> around(mesh_M.vertices.size());
-  for (int t = 0; t < mesh_M.num_triangles(); ++t)
-    for (int k = 0; k < 3; ++k) around[mesh_M.triangles[t][k]].push_back(t);
-  return around;
-}
-
-Vector3d SurfaceNormalAt(const sim::TriangleMesh& mesh_M, const std::vector<Vector3d>& normals,
-                         const std::vector<std::vector<int>>& around, int triangle,
-                         const Vector3d& p_M) {
-  const Eigen::Vector3i& f = mesh_M.triangles[triangle];
-  const Vector3d &a = mesh_M.vertices[f[0]], &b = mesh_M.vertices[f[1]], &c = mesh_M.vertices[f[2]];
-  const double size = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  const double tol = 1e-6 * size;
-  // the triangles around the corners of `triangle` that hold the point
-  Vector3d n = Vector3d::Zero();
-  std::vector<int> seen;
-  for (int k = 0; k < 3; ++k) {
-    for (int t : around[f[k]]) {
-      if (std::find(seen.begin(), seen.end(), t) != seen.end()) continue;
-      seen.push_back(t);
-      const Eigen::Vector3i& g = mesh_M.triangles[t];
-      const Vector3d q =
-          sim::PointTriangleClosest(p_M, mesh_M.vertices[g[0]], mesh_M.vertices[g[1]], mesh_M.vertices[g[2]]).q;
-      if ((q - p_M).norm() <= tol) n += normals[t];
-    }
-  }
-  if (n.norm() < 1e-12) n = normals[triangle];
-  return n.norm() > 0 ? Vector3d(n.normalized()) : n;
-}
-
 Vector3d UnitPerpendicular(const Vector3d& d) {
   // the world axis least aligned with d, made perpendicular to it
   int axis = 0;

@@ -25,18 +25,6 @@ struct SurfacePoint {
 SurfacePoint NearestSurfacePoint(const sim::TriangleMesh& mesh_M, const Eigen::Isometry3d& X_WM,
                                  const Eigen::Vector3d& p_WQ);
 
-/// Triangles around each vertex, for SurfaceNormalAt.
-std::vector<std::vector<int>> VertexTriangles(const sim::TriangleMesh& mesh_M);
-
-/// Outward unit normal (mesh frame) of the surface at p_M, a point on triangle `triangle`: that
-/// triangle's normal inside it; on an edge or a vertex, the mean of the normals of every
-/// triangle that holds the point (so the answer does not depend on which of them a query
-/// returned). `normals` from sim::TriangleNormals, `around` from VertexTriangles.
-Eigen::Vector3d SurfaceNormalAt(const sim::TriangleMesh& mesh_M,
-                                const std::vector<Eigen::Vector3d>& normals,
-                                const std::vector<std::vector<int>>& around, int triangle,
-                                const Eigen::Vector3d& p_M);
-
 /// A deterministic unit vector perpendicular to the unit vector d (continuous except where d
 /// changes which world axis it is least aligned with).
 Eigen::Vector3d UnitPerpendicular(const Eigen::Vector3d& d);

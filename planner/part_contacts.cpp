@@ -16,9 +16,10 @@ std::vector<Contact> PartContacts(const PlanModel& m, const sim::CollisionWorld&
     if (!best) continue;
     Contact c;
     c.p_W = best->p_WM;
-    const Eigen::Vector3d n_P = SurfaceNormalAt(req.part_mesh_P, m.part_normals, m.part_around,
-                                                best->triangle, req.X_WP.inverse() * best->p_WM);
-    c.n_W = -(req.X_WP.linear() * n_P);
+    // the normal the part pushes the link along: at a face the face's, at an edge or a vertex
+    // the direction to the link's core (what a contact solver, and a real finger, get there),
+    // not the mean of the faces around it (up to 45 deg off at a box's edge)
+    c.n_W = -best->n_push_W;
     c.link = m.hand.links()[l].name;
     contacts.push_back(std::move(c));
   }

@@ -59,8 +59,6 @@ PlanModel::PlanModel(const PlanRequest& r, const hand::HandModel& h)
   m.tol = s.contact_tolerance;
   m.near = std::max(4 * s.step, 0.02);
   m.part = sim::CollisionMesh::Build(r.part_mesh_P);
-  m.part_normals = sim::TriangleNormals(r.part_mesh_P);
-  m.part_around = VertexTriangles(r.part_mesh_P);
   for (const PlanObstacle& o : r.obstacles) m.obstacles.push_back(sim::CollisionMesh::Build(o.mesh_B));
   m.line = ResolveApproach(r.approach, r.part_mesh_P, r.X_WP);
   m.X_HG = m.grip.X_HG;

@@ -58,8 +58,6 @@ struct PlanModel {
   const hand::HandModel& hand;
   const hand::Grip& grip;
   std::shared_ptr<const sim::CollisionMesh> part;
-  std::vector<Eigen::Vector3d> part_normals;          ///< per triangle, part frame P
-  std::vector<std::vector<int>> part_around;          ///< triangles around each vertex
   std::vector<std::shared_ptr<const sim::CollisionMesh>> obstacles;
   ApproachLine line;
   double start = 0;       ///< GCP start: p_W - start * d_W

@@ -55,7 +55,11 @@ struct ShakeOutcome {
   /// exact mesh: ~0; the convex hull: how far inside it the contact lies).
   double max_contact_offset_m = 0;
   std::string collision_shape;     ///< "exact mesh" or "convex hull"
-  double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N)
+  double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N; the largest
+                                   ///< of the trials')
+  /// Trials in which the part slipped enough to set off the grip reflex (exact and links modes:
+  /// ShakeParams::grip_reflex), which raised the squeeze to what the caps allow.
+  int reflex_trials = 0;
   double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
   /// The three moments of the strip picture (ShakeParams::record_strip; README "Shake test"):
   /// held: the start, the largest slip, the end of the test; failed: the start of the failing

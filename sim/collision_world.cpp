@@ -505,6 +505,7 @@ std::optional<ShapeMeshContact> CollisionWorld::Closest(const ConvexShape& shape
     } else {
       c.n_W = n_W.dot(r.n_W) < -1e-9 ? Vector3d(-n_W) : n_W;
     }
+    c.n_push_W = r.n_W;
     return c;
   }
 
@@ -530,6 +531,10 @@ std::optional<ShapeMeshContact> CollisionWorld::Closest(const ConvexShape& shape
   c.p_WM = e.X_WM * c_M.p_T;
   c.p_WS = e.X_WM * c_M.p_S;
   c.n_W = e.X_WM.linear() * c_M.n;
+  // the core's offset from the triangle is the push direction while it is clear of the mesh;
+  // below a micrometre (the core touching the triangle) its direction is noise
+  const Vector3d d_M = best_cp.p - best_cp.q;
+  c.n_push_W = best_cp.distance > 1e-6 ? Vector3d(e.X_WM.linear() * (d_M / best_cp.distance)) : c.n_W;
   c.distance = c_M.distance;
   c.triangle = best_triangle;
   return c;

@@ -46,6 +46,12 @@ struct ShapeMeshContact {
                          ///< the winding normal, flipped when the shape's core (segment or
                          ///< rectangle) lies behind the triangle's plane (for an outward-oriented
                          ///< mesh touched from outside: the outward surface normal)
+  Eigen::Vector3d n_push_W;  ///< unit direction along which the mesh pushes the shape, world
+                             ///< frame: from p_WM to the nearest point of the shape's core
+                             ///< while the core is clear of the mesh, as a contact solver pushes
+                             ///< (n_W inside a face; at an edge or vertex it lies in that
+                             ///< feature's cone of face normals, set by where the core is); n_W
+                             ///< once the core touches the triangle
   double distance;       ///< signed separation (m): negative = penetration. Exact while the core
                          ///< is clear of the mesh (penetration < radius); once the core touches a
                          ///< triangle, an estimate (-(radius + the shortest push of the core off

@@ -425,6 +425,23 @@ void DynamicsWorld::SetDriveTimeConstants(double t_s) {
       if (d) d->time_constant_s = t_s;
 }
 
+void DynamicsWorld::SetJointDriveFeedforward(int joint, int axis, double feedforward) {
+  if (joint < 0 || joint >= static_cast<int>(impl_->joints.size()) || axis < 0 || axis > 5 ||
+      !impl_->joints[joint].drives[axis]) {
+    std::ostringstream s;
+    s << "joint drive feed-forward should name a driven axis 0..5 of a joint in 0.."
+      << static_cast<int>(impl_->joints.size()) - 1 << " (was joint " << joint << ", axis " << axis
+      << ")";
+    throw InputError(s.str());
+  }
+  if (!std::isfinite(feedforward)) {
+    std::ostringstream s;
+    s << "joint drive feed-forward should be a finite number (was " << feedforward << ")";
+    throw InputError(s.str());
+  }
+  impl_->joints[joint].drives[axis]->feedforward = feedforward;
+}
+
 double DynamicsWorld::BodyMass(int index) const { return impl_->at(index, "body").mass; }
 
 void DynamicsWorld::Step() {

@@ -156,6 +156,10 @@ class DynamicsWorld {
   /// time_constant_s: how fast an unloaded drive may turn, tau / (stiffness time_constant_s)).
   /// Throws InputError unless t_s is a positive number.
   void SetDriveTimeConstants(double t_s);
+  /// Sets the feed-forward (N or N m) of the drive on axis `axis` (0-2 linear, 3-5 angular) of
+  /// joint `joint` (AddJoint's index) from the next step on, e.g. a grip that follows a load.
+  /// Throws InputError for an axis without a drive or a non-finite value.
+  void SetJointDriveFeedforward(int joint, int axis, double feedforward);
   /// Mass of body `index` (kg; 0 for static bodies).
   double BodyMass(int index) const;
   /// Advances one time step (joint drives first, then Bullet's step).

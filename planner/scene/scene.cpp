@@ -409,7 +409,7 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   const Section s(ctx, v, {"enabled", "top", "duration_s", "oscillation_s", "gravity_m_s2",
                            "amplitude_m_s2", "frequency_hz", "slip_mm", "slip_deg",
                            "max_finger_force_n", "timestep_s", "collision", "solver_iterations",
-                           "grip_safety"});
+                           "grip_safety", "grip_reflex", "follow_load"});
   ShakeSpec k;
   if (auto x = s.Get("enabled")) k.enabled = Bool(ctx, *x);
   if (auto x = s.Get("top")) k.top = PositiveInt(ctx, *x);
@@ -449,6 +449,8 @@ ShakeSpec ReadShake(const Context& ctx, const Value& v) {
   if (auto x = s.Get("grip_safety")) {
     k.params.grip_safety = NumberIn(ctx, *x, 1, 20, false, false, "a factor in [1, 20]");
   }
+  if (auto x = s.Get("grip_reflex")) k.params.grip_reflex = Bool(ctx, *x);
+  if (auto x = s.Get("follow_load")) k.params.follow_load = Bool(ctx, *x);
   return k;
 }
 

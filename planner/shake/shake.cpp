@@ -68,6 +68,10 @@ void CheckParams(const ShakeParams& p) {
   CheckPositive(p.link_density, "link_density");
   CheckPositive(p.grip_safety, "grip_safety");
   CheckNonNegative(p.min_grip_force_n, "min_grip_force_n");
+  CheckPositive(p.reflex_slip_m, "reflex_slip_m");
+  CheckPositive(p.reflex_slip_rad, "reflex_slip_rad");
+  CheckNonNegative(p.reflex_latency_s, "reflex_latency_s");
+  CheckNonNegative(p.reflex_rise_s, "reflex_rise_s");
   CheckNonNegative(p.mcp_torque_nm, "mcp_torque_nm");
   CheckNonNegative(p.pip_torque_nm, "pip_torque_nm");
   CheckNonNegative(p.dip_torque_nm, "dip_torque_nm");
@@ -412,16 +416,25 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   const long settle_steps = std::lround(p.settle_s / dt);
   const long steps = settle_steps + std::max(1L, std::lround(hold / dt));
   sim::DynamicsWorld w({dt, p.solver_iterations, p.reference_collision});
-  const Rig rig = p.mode == ShakeMode::kExactMesh ? shake_internal::BuildExactRig(w, grasp, part, p)
+  // the trial's fields on the part, which the grip is set for (people grip for the load they
+  // expect: the weight they feel, the shake they make)
+  std::vector<Vector3d> fields;
+  if (exact) {
+    constexpr int kFieldSamples = 240;
+    for (int k = 0; k <= kFieldSamples; ++k)
+      fields.push_back(PhaseGravity(ph, grasp.X_WH(), p, hold * k / kFieldSamples, hold));
+  }
+  const Rig rig = p.mode == ShakeMode::kExactMesh ? shake_internal::BuildExactRig(w, grasp, part, p, fields)
                   : p.mode == ShakeMode::kExactLinks
-                      ? shake_internal::BuildLinksRig(w, grasp, part, p)
+                      ? shake_internal::BuildLinksRig(w, grasp, part, p, fields)
                       : shake_internal::BuildHullRig(w, grasp, part, p);
   if (offset) {
     *offset = 0;
     for (const Vector3d& c : grasp.contact_points_W)
       *offset = std::max(*offset, std::abs(w.SurfaceDistance(rig.part, c)));
   }
-  if (squeeze) *squeeze = rig.squeeze_n;
+  ph.squeeze_n = rig.squeeze_n;
+  if (squeeze) *squeeze = std::max(*squeeze, rig.squeeze_n);
   // the moving body: the palm (exact mode; the part stays) or the part (hull mode)
   const int mover = exact ? rig.palm : rig.part;
   const Isometry3d X_WM0 = w.BodyPose(mover);
@@ -452,12 +465,50 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   // the fingers close the plan's gaps gently during the settle (ShakeParams::
   // settle_drive_time_s), and follow the part at their holding speed once gravity begins
   if (exact && settle_steps > 0) w.SetDriveTimeConstants(p.settle_drive_time_s);
+  // the grip reflex (ShakeParams::grip_reflex): the part's offset and turn relative to the palm
+  // when gravity began and after the last step, and when (time since gravity began) it slipped
+  struct Reflex {
+    bool on = false;
+    Vector3d d0 = Vector3d::Zero(), d = Vector3d::Zero();
+    double a0 = 0, a = 0, scale = 1;
+    std::optional<double> at;
+  } reflex;
+  // (links mode only: the articulated hand of the exact mode lets go of the part when its
+  // squeeze rises under load, measured: the ball's 10 best held 10 without it, 0 with it)
+  reflex.on = p.mode == ShakeMode::kExactLinks && p.grip_reflex && rig.reflex_scale > 1;
+  const auto tighten = [&](long s) {
+    if (!reflex.on || s <= settle_steps) return;
+    if (s == settle_steps + 1) {
+      reflex.d0 = reflex.d;
+      reflex.a0 = reflex.a;
+    }
+    const double t_hold = (s - settle_steps) * dt;  // at the end of this step
+    if (!reflex.at && ((reflex.d - reflex.d0).norm() > p.reflex_slip_m ||
+                       std::abs(reflex.a - reflex.a0) > p.reflex_slip_rad))
+      reflex.at = t_hold - dt;  // seen after the last step
+    if (!reflex.at) return;
+    const double since = t_hold - *reflex.at - p.reflex_latency_s;
+    const double x = p.reflex_rise_s > 0 ? std::clamp(since / p.reflex_rise_s, 0.0, 1.0)
+                                         : (since >= 0 ? 1.0 : 0.0);
+    const double scale = 1 + (rig.reflex_scale - 1) * x;
+    reflex.scale = scale;  // follow_load presses it
+  };
+  // links mode: each contact link's drive presses its squeeze (times the reflex's factor) and
+  // its share of the load g the part feels (people's grip follows the load in phase)
+  const auto follow_load = [&](const Vector3d& g) {
+    for (const shake_internal::LinkLoad& l : rig.link_loads) {
+      const Vector3d f = reflex.scale * l.squeeze_J + l.load_J * g;
+      for (int k = 0; k < 3; ++k) w.SetJointDriveFeedforward(l.joint, k, f[k]);
+    }
+  };
   const auto advance = [&](long s) {
     if (exact && s == settle_steps + 1 && settle_steps > 0)
       w.SetDriveTimeConstants(shake_internal::kHoldDriveTime);
+    tighten(s);
     Motion m;
     const double t_hold = (s - settle_steps) * dt;  // time since gravity began
     m.g = s > settle_steps ? PhaseGravity(ph, grasp.X_WH(), p, t_hold, hold) : Vector3d::Zero();
+    if (p.follow_load || reflex.at) follow_load(p.follow_load ? m.g : Vector3d::Zero());
     const Isometry3d X_WM = w.BodyPose(mover);
     if (exact) {
       // the hand feels the reversed field, turned with the palm so that it stays fixed in it
@@ -487,6 +538,8 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     }
     m.slip = m.d_H.norm();
     m.finite = std::isfinite(m.slip) && std::isfinite(m.angle);
+    reflex.d = m.d_H;
+    reflex.a = m.angle;
     return m;
   };
   const auto moment = [&](const char* label, long s, const Motion& m) {
@@ -528,6 +581,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       break;
     }
   }
+  if (reflex.at) ph.reflex_at_s = timeline + settle_steps * dt + *reflex.at;
   // contact links still touching the part
   const auto pairs = w.TouchingPairs(kTouching);
   for (std::size_t h = 0; h < grasp.hands.size(); ++h)
@@ -639,7 +693,7 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
     RunPhase(grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
-             i == 0 ? &squeeze : nullptr, static_cast<int>(i), report.trajectory,
+             &squeeze, static_cast<int>(i), report.trajectory,
              params.record_strip ? &moments[i] : nullptr);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
@@ -651,6 +705,7 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   report.outcome.contacts_planned = grasp.contact_link_count;
   report.outcome.max_contact_offset_m = offset;
   report.outcome.squeeze_n = squeeze;
+  for (const ShakePhase& ph : report.phases) report.outcome.reflex_trials += ph.reflex_at_s ? 1 : 0;
   report.outcome.collision_shape =
       params.mode == ShakeMode::kConvexHull ? "convex hull" : "exact mesh";
   return report;

@@ -105,21 +105,53 @@ struct ShakeParams {
   double squeeze_depth_m = 0.005; ///< spring rest point inside the part along the push direction
   double link_density = 1100;     ///< kg/m^3 of the moving links (soft tissue + bone ~ 1.1 g/cm^3)
   double part_density = 1000;     ///< kg/m^3, for ShakePartFromMesh when the scene gives no mass
-  // exact mode: the grip force and the fingers' strength
-  /// Total squeeze = max(min_grip_force_n, grip_safety x mass x (gravity + amplitude) / mu): the
-  /// grip force that carries the largest load of the test by friction, with the ~40% safety
-  /// margin people keep above the slip force (Westling & Johansson 1984, Exp Brain Res 53:277).
-  /// Scaled down as a whole so that no joint needs more than 70% of its torque cap for it (the
-  /// rest of the cap holds the load).
+  // exact and links modes: the grip force and the fingers' strength
+  /// The squeeze of each trial is the one a person would use for its load: the smallest total
+  /// of the balanced squeeze at which, for every field of the trial (its gravity, ramp and
+  /// shake), each contact link's force (its squeeze plus its share of the load: the least-norm
+  /// contact forces that hold the part's weight and field about its centre of mass) stays inside
+  /// its friction cone narrowed by grip_safety (mu / 1.4): the ~40% margin people keep above the
+  /// slip force at each digit (Westling & Johansson 1984, Exp Brain Res 53:277), for the load
+  /// they expect (grip force follows load force in phase when the hand moves: Flanagan & Wing
+  /// 1993, Exp Brain Res 95:131) and the surface they feel (the grip adapts to the contact
+  /// surface's angle: Jenmalm & Johansson 1997, J Neurosci 17:4486). At least
+  /// min_grip_force_n. Scaled down as a whole so that no joint needs more than 70% of its torque
+  /// cap for it (the rest of the cap holds the load).
   double grip_safety = 1.4;
   double min_grip_force_n = 1.0;
-  /// Largest joint torques (flexion, and abduction "of comparable magnitude": Purves & Berme
-  /// 1980, J Biomed Eng 2:285, index finger: up to 1.0 N m at the MCP, 0.6 N m at the PIP
-  /// joint). Joints are matched by name: "*dip*" (half the PIP value, an assumption), "*pip*" or
-  /// "*_ip" (thumb IP), "*mcp*" or "*cmc*"; any other joint (robot hands) gets other_torque_nm.
-  double mcp_torque_nm = 1.0;
-  double pip_torque_nm = 0.6;
-  double dip_torque_nm = 0.3;
+  /// Links mode: the grip reflex. Once the part has moved more than reflex_slip_m
+  /// or turned more than reflex_slip_rad relative to the palm since gravity began in a trial,
+  /// the squeeze rises, after reflex_latency_s, linearly over reflex_rise_s to the largest the
+  /// caps allow for it (kSqueezeCapShare, 70%, of the binding joint's cap) and stays there for
+  /// the rest of the trial: the catch-up response of a human grip to a slip, a grip-force
+  /// increase about 70 ms after the slip (Johansson & Westling 1987, Exp Brain Res 66:141). The
+  /// rise time and the thresholds are our assumptions. false: the squeeze stays as set. (Not in
+  /// the exact mode: its articulated hand lets go of the part when the squeeze rises under
+  /// load; measured on the ball's 10 best Spherical Grip grasps: 10 held without, 0 with it.)
+  bool grip_reflex = true;
+  /// Links mode: each contact link's drive also presses its share of the load the part feels,
+  /// in phase with it (the least-norm contact forces that hold the part's weight and shake about
+  /// its centre of mass, plus the field on the link itself): the anticipatory coupling of grip
+  /// and load forces (Flanagan & Wing 1993). false: the drives press the squeeze only and the
+  /// load is held by their stiffness as the link is pushed from its place.
+  bool follow_load = true;
+  double reflex_slip_m = 0.001;
+  double reflex_slip_rad = 0.017453292519943295;  // 1 deg
+  double reflex_latency_s = 0.07;
+  double reflex_rise_s = 0.1;
+  /// Largest joint torques, the fingers' maximal strength. Purves & Berme (1980, J Biomed Eng
+  /// 2:285) measured the index finger's joint loads while twisting a jar lid as hard as people
+  /// could: up to 1.0 N m at the MCP and 0.6 N m at the PIP joint, abduction "of comparable
+  /// magnitude" (the ratios kept here). With those as caps an index fingertip, ~90 mm from its
+  /// MCP, presses at most ~11 N across the finger, under a third of the index finger's 37 N in a
+  /// maximal power grip (32.2% of 114.9 N over four fingers: Li 2002, J Hand Surg 27A:886), so
+  /// the caps are 3x theirs:
+  /// MCP 3.0, PIP 1.8 N m; DIP 0.9 N m (half the PIP, an assumption). Joints are matched by
+  /// name: "*dip*", "*pip*" or "*_ip" (thumb IP), "*mcp*" or "*cmc*"; any other joint (robot
+  /// hands) gets other_torque_nm.
+  double mcp_torque_nm = 3.0;
+  double pip_torque_nm = 1.8;
+  double dip_torque_nm = 0.9;
   double other_torque_nm = 1.0;
   /// Each finger bone weighs at most this fraction of the part (the palm carries the rest, so
   /// the hand as a whole has the part's mass; lighter bones make Bullet's iterative solver
@@ -172,6 +204,9 @@ struct ShakePhase {
   Eigen::Vector3d slip_direction_H = Eigen::Vector3d::Zero();  ///< at the fall or the worst
   double worst_s = 0;                      ///< timeline time of the largest slip
   int contacts_touching_at_end = 0;        ///< contact links touching the part at its end
+  double squeeze_n = 0;                    ///< the squeeze the hand aimed for in this trial (N)
+  std::optional<double> reflex_at_s;       ///< timeline time of the slip that set off the grip
+                                           ///< reflex (exact and links modes), if one did
 };
 
 /// One recorded instant of the test (ShakeParams::record_period_s): where the part is relative

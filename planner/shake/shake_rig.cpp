@@ -1,7 +1,9 @@
 #include "planner/shake/shake_rig.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <variant>
 
@@ -21,6 +23,7 @@ constexpr double kRigidRange = 0.15;
 constexpr double kHoldSpan = 0.5;
 // The squeeze may take at most this share of a joint's torque cap.
 constexpr double kSqueezeCapShare = 0.7;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 double ShapeVolume(const sim::ConvexShape& shape) {
   constexpr double pi = std::numbers::pi;
@@ -66,18 +69,76 @@ bool IsAncestorOrSelf(const hand::HandModel& hand, int ancestor, int link) {
   return false;
 }
 
-// Exact and links modes: the squeeze a person would use (ShakeParams::grip_safety), N.
-double GripForce(const PreparedPart& part, const ShakeParams& p) {
-  const double load = p.gravity + p.amplitude;
-  return std::max(p.min_grip_force_n, p.grip_safety * part.mass * load / std::max(p.mu, 0.05));
-}
-
 // The sum of the contact links' balanced squeeze forces along their push directions (every hand).
 double NormalSum(const PreparedGrasp& grasp) {
   double sum = 0;
   for (const PreparedHand& h : grasp.hands)
     for (const ContactLink& c : h.links) sum += c.f_W.dot(c.u_W);
   return sum;
+}
+
+// Exact and links modes: the squeeze a person would use for the trial (ShakeParams::
+// grip_safety), N of summed normal force of the balanced squeeze: the smallest s at which, for
+// every field a_W of the trial, each contact link's force s b + l stays inside its friction
+// cone narrowed by the safety margin (mu / grip_safety), b being its balanced squeeze force per
+// N and l its share of the load: the least-norm contact forces that hold the part's m a_W
+// about its centre of mass. At least min_grip_force_n; at most kMaxGrip (a load the contacts
+// cannot hold at any squeeze, e.g. along the axis of a two-point grasp).
+constexpr double kMaxGrip = 1e5;
+
+// The contact links of every hand, in order, and the least-norm contact forces (3 per link, W)
+// that exert a wrench (force, torque about the part's centre of mass, W) on the part: the
+// pseudo-inverse of the grasp matrix, 3n x 6.
+std::vector<const ContactLink*> ContactLinks(const PreparedGrasp& grasp) {
+  std::vector<const ContactLink*> links;
+  for (const PreparedHand& h : grasp.hands)
+    for (const ContactLink& c : h.links) links.push_back(&c);
+  return links;
+}
+Eigen::MatrixXd LoadShares(const std::vector<const ContactLink*>& links, const PreparedPart& part) {
+  const int n = static_cast<int>(links.size());
+  const Vector3d o = part.X_WB.translation();
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(6, 3 * n);
+  for (int i = 0; i < n; ++i) {
+    const Vector3d r = links[i]->p_W - o;
+    G.block<3, 3>(0, 3 * i).setIdentity();
+    G.block<3, 3>(3, 3 * i) << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  }
+  return Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(G).pseudoInverse();
+}
+
+double GripForce(const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p,
+                 const std::vector<Vector3d>& fields_W) {
+  const std::vector<const ContactLink*> links = ContactLinks(grasp);
+  const int n = static_cast<int>(links.size());
+  if (n == 0) return p.min_grip_force_n;
+  const double normal_sum = NormalSum(grasp);
+  const Eigen::MatrixXd share = LoadShares(links, part);
+  const double mu = std::max(p.mu, 0.05) / p.grip_safety;
+  const auto holds = [&](double s, const Eigen::VectorXd& l) {
+    for (int i = 0; i < n; ++i) {
+      const Vector3d f = s / normal_sum * links[i]->f_W + l.segment<3>(3 * i);
+      const double fn = f.dot(links[i]->u_W);
+      if (!(fn > 0 && (f - fn * links[i]->u_W).norm() <= mu * fn)) return false;
+    }
+    return true;
+  };
+  double need = p.min_grip_force_n;
+  for (const Vector3d& a : fields_W) {
+    Eigen::Matrix<double, 6, 1> w;
+    w << -part.mass * a, Vector3d::Zero();
+    const Eigen::VectorXd l = share * w;
+    if (holds(need, l)) continue;
+    double lo = need, hi = 2 * need;
+    while (hi < kMaxGrip && !holds(hi, l)) lo = hi, hi *= 2;
+    if (hi >= kMaxGrip) return kMaxGrip;
+    for (int k = 0; k < 40; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (holds(mid, l) ? hi : lo) = mid;
+    }
+    need = hi;
+  }
+  return need;
 }
 
 // A frame at `origin` whose x axis is the unit push direction u (y, z: any tangents).
@@ -163,7 +224,7 @@ std::vector<double> BoneMasses(const hand::HandModel& hand, const std::vector<in
 }  // namespace
 
 Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& p) {
+                  const ShakeParams& p, const std::vector<Vector3d>& fields_W) {
   Rig rig;
   // the part's side of the soft contact (SetHandSurface)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
@@ -181,7 +242,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
 
   // squeeze forces of the contact links of every hand (N, W), balanced together
   const double normal_sum = NormalSum(grasp);
-  rig.squeeze_n = GripForce(part, p);
+  rig.squeeze_n = GripForce(grasp, part, p, fields_W);
   // the torque of hand h's squeeze about the joint of its link l at rig.squeeze_n (J^T f over
   // the contacts distal to it)
   const auto squeeze_torque = [&](const PreparedHand& h, int l) {
@@ -198,17 +259,19 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // the squeeze scaled as a whole so that no joint needs more than kSqueezeCapShare of its cap:
   // clamping joints one by one would unbalance it (the hand would push the part away), and the
   // stiffness term keeps the rest of the cap to hold the load
-  double fit = 1;
+  double fit_max = kInfinity;  // the scale at which the first joint reaches that share
   for (std::size_t h = 0; h < grasp.hands.size(); ++h) {
     const hand::HandModel& hand = *grasp.hands[h].model;
     for (int l = 1; l < hand.num_links(); ++l) {
       if (owners[h][l] != l) continue;
       const double cap = JointTorqueLimit(hand.dofs()[hand.links()[l].parent_dof].joint, p);
       const double tau = std::abs(squeeze_torque(grasp.hands[h], l));
-      if (tau > 0 && cap > 0) fit = std::min(fit, kSqueezeCapShare * cap / tau);
+      if (tau > 0 && cap > 0) fit_max = std::min(fit_max, kSqueezeCapShare * cap / tau);
     }
   }
+  const double fit = std::min(1.0, fit_max);
   rig.squeeze_n *= fit;
+  rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
 
   sim::ArticulationParams a;
   a.base.X_WB = part.X_WB;
@@ -308,7 +371,7 @@ double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int 
 }
 
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& p) {
+                  const ShakeParams& p, const std::vector<Vector3d>& fields_W) {
   Rig rig;
   // the part's side of the soft contact (SetHandSurface)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
@@ -319,16 +382,20 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     Isometry3d X_WJ = Isometry3d::Identity();
     Vector3d cap = Vector3d::Zero();      // N, along x, y, z of J
     Vector3d squeeze = Vector3d::Zero();  // N, J, before the fit
+    int index = 0;                        // in ContactLinks(grasp)
   };
   std::vector<LinkDrive> drives;
   const double normal_sum = NormalSum(grasp);
-  const double squeeze = GripForce(part, p);
+  const double squeeze = GripForce(grasp, part, p, fields_W);
+  int index = -1;
   for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
     const PreparedHand& h = grasp.hands[hi];
     const std::vector<int> sharing = DistalContactLinks(h);
     for (const ContactLink& c : h.links) {
+      ++index;
       if (c.link == 0 || h.model->links()[c.link].shapes.empty()) continue;
       LinkDrive d;
+      d.index = index;
       d.hand = static_cast<int>(hi);
       d.link = c.link;
       d.X_WJ = PushFrame(c.u_W, c.p_W);
@@ -345,12 +412,17 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   const double link_mass =
       part.mass * std::min(kLinkMassShare, 0.5 / static_cast<double>(std::max<std::size_t>(1, drives.size())));
   // the squeeze scaled as a whole so that no drive needs more than kSqueezeCapShare of its cap
-  double fit = 1;
+  double fit_max = kInfinity;  // the scale at which the first drive reaches that share
   for (const LinkDrive& d : drives)
     for (int k = 0; k < 3; ++k)
       if (std::abs(d.squeeze[k]) > 0)
-        fit = std::min(fit, kSqueezeCapShare * d.cap[k] / std::abs(d.squeeze[k]));
+        fit_max = std::min(fit_max, kSqueezeCapShare * d.cap[k] / std::abs(d.squeeze[k]));
+  const double fit = std::min(1.0, fit_max);
   rig.squeeze_n = squeeze * fit;
+  rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
+  // each drive's share of the load: its contact's least-norm share of the part's m g, and the
+  // field on its own link (the palm pulls the link, the link holds the part)
+  const Eigen::MatrixXd shares = LoadShares(ContactLinks(grasp), part);
 
   // the palms, with every link that is not a contact link's body, in the part's principal frame
   sim::BodyParams palm;
@@ -404,7 +476,13 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
       drive.time_constant_s = kHoldDriveTime;  // RunPhase slows it for the settle
       x.drive = drive;
     }
-    world.AddJoint(j);
+    LinkLoad load;
+    load.joint = world.AddJoint(j);
+    load.squeeze_J = fit * d.squeeze;
+    const Matrix3d R_JW = d.X_WJ.linear().transpose();
+    load.load_J = R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
+                          link_mass * Matrix3d::Identity());
+    rig.link_loads.push_back(load);
   }
   return rig;
 }

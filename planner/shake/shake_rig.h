@@ -60,6 +60,14 @@ inline constexpr double kHoldDriveTime = 0.02;
 /// Collision margin of the hull in the hull mode (m); the hull is shrunk by it first.
 inline constexpr double kHullMargin = 0.0005;
 
+/// Links mode: a contact link's drive, whose feed-forward follows the load (RunPhase): the
+/// squeeze_J (N, J) times the grip reflex's factor plus load_J g, g the field on the part (W).
+struct LinkLoad {
+  int joint = -1;
+  Eigen::Vector3d squeeze_J = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d load_J = Eigen::Matrix3d::Zero();
+};
+
 /// What was placed in the world.
 struct Rig {
   int part = -1;                 ///< the part's body
@@ -68,15 +76,24 @@ struct Rig {
   /// body holding each link of each hand (-1: none), link_body[hand][link]
   std::vector<std::vector<int>> link_body;
   double squeeze_n = 0;          ///< total squeeze the hands aim for
+  /// joint-driven modes: the factor on the squeeze at which the first joint (or link drive)
+  /// needs kSqueezeCapShare of its cap, >= 1: how far the grip reflex may raise it
+  double reflex_scale = 1;
+  std::vector<LinkLoad> link_loads;  ///< links mode: every contact link's drive
 };
 
+/// Exact and links modes: the squeeze is the one a person would use for the fields fields_W
+/// (m/s^2, W, on the part) of the trial: the smallest that holds each of them by the contact
+/// links' friction with the safety margin ShakeParams::grip_safety (see GripForce in
+/// shake_rig.cpp), scaled down to the caps.
+///
 /// Exact mode: the part as a static exact mesh; the hands as one articulation: its base the
 /// palms (with the links of fingers without contact and of joints with less than 0.15 rad of
 /// range) carrying the part's mass and inertia about its centre of mass, and one revolute link
 /// per DOF of every finger with a contact, each driven by a torque-limited servo that presses
 /// with the balanced squeeze at the grasped pose.
 Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& params);
+                  const ShakeParams& params, const std::vector<Eigen::Vector3d>& fields_W);
 
 /// Links mode: the part as a static exact mesh; each hand's palm a rigid body (with every link
 /// that has no contact) carrying the part's mass and inertia about its centre of mass, and each
@@ -85,7 +102,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
 /// and holds the link's grasped place with at most the force the finger's joint caps allow at
 /// the contact in that direction (J^T: the cap of every joint of the finger over its lever).
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& params);
+                  const ShakeParams& params, const std::vector<Eigen::Vector3d>& fields_W);
 
 /// Links mode: the largest force (N) along unit v_W at p_W on link `link` of hand h that its
 /// finger's joints can hold, each joint with range (not a metacarpal's few degrees) giving at

@@ -30,11 +30,11 @@ PlanRequest CylinderTop(sim::QueryMode mode, int grasps) {
 
 TEST(HumanHandPlan, SphericalGripOnACylinderTopFindsForceClosureGrasps) {
   const hand::HandModel hand = hand::BuiltInHand("human");
-  PlanRequest r = CylinderTop(sim::QueryMode::kFast, 40);
+  PlanRequest r = CylinderTop(sim::QueryMode::kFast, 100);
   r.settings.threads = 2;
   const PlanResult result = Plan(r, hand);
   std::cout << FormatSummary(result.summary);
-  EXPECT_GE(result.summary.force_closure, 10) << "at least a quarter in force closure";
+  EXPECT_GE(result.summary.force_closure, 25) << "at least a quarter in force closure";
   const GraspResult& best = result.grasps.front();
   ASSERT_TRUE(best.usable()) << best.rejection;
   // contacts on the cylinder's surface: on the side (r = 0.035) or on a cap (z = 0 or 0.12)

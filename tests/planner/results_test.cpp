@@ -136,6 +136,7 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   fell.max_contact_offset_m = 2e-5;
   fell.collision_shape = "exact mesh";
   fell.squeeze_n = 8.25;
+  fell.reflex_trials = 3;
   fell.worst_time_s = 1.31;
   fell.strip = "shake_01_id0.png";
   ShakeMoment fall;
@@ -182,6 +183,7 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   EXPECT_EQ(f.max_contact_offset_m, 2e-5);
   EXPECT_EQ(f.collision_shape, "exact mesh");
   EXPECT_EQ(f.squeeze_n, 8.25);
+  EXPECT_EQ(f.reflex_trials, 3);
   EXPECT_EQ(f.worst_time_s, 1.31);
   // the strip's name and moments too; a grasp shaken without a strip has neither
   EXPECT_EQ(f.strip, "shake_01_id0.png");

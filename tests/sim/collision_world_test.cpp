@@ -132,6 +132,41 @@ TEST_P(BoxWorld, RssFaceToFaceWithTheSideIsItsGapAway) {
   EXPECT_NEAR((c->n_W - Vector3d::UnitX()).norm(), 0, 1e-9);
 }
 
+TEST_P(BoxWorld, PushDirectionAtAnEdgeOrCornerPointsFromItToTheCore) {
+  CollisionWorld world(GetParam());
+  const int box = world.AddMesh(box_, Isometry3d::Identity());
+  const Capsule capsule(0.01, 0.03);
+  // a capsule parallel to the edge x = 0.1, z = 0.02 (along y), its axis 4 mm + radius from the
+  // edge at angle a from the top face's normal: the face normals are +z and +x, the push is the
+  // direction from the edge to the axis, whatever a
+  const Eigen::Quaterniond along_y(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()));
+  for (const double a : {10.0, 30.0, 45.0, 70.0, 85.0}) {
+    const Vector3d u(std::sin(a * M_PI / 180), 0, std::cos(a * M_PI / 180));
+    const Vector3d edge(0.1, 0.01, 0.02);
+    const auto c = world.Closest(capsule, Pose(edge + (0.01 + 0.004) * u, along_y), box, 0.1);
+    ASSERT_TRUE(c.has_value()) << a;
+    EXPECT_NEAR(c->distance, 0.004, 1e-6) << a;
+    EXPECT_NEAR((c->n_push_W - u).norm(), 0, 1e-6) << a;
+    EXPECT_NEAR(c->n_push_W.dot(c->p_WS - c->p_WM), c->distance, 1e-6) << a;
+    // the triangle's own normal is one of the two faces'
+    EXPECT_NEAR(std::max(c->n_W.dot(Vector3d::UnitX()), c->n_W.dot(Vector3d::UnitZ())), 1, 1e-9);
+  }
+  // at the corner (0.1, 0.05, 0.02), a sphere-like capsule end straight out along (1, 1, 1)
+  const Vector3d u = Vector3d(1, 1, 1).normalized();
+  const Isometry3d X_WS = Pose(Vector3d(0.1, 0.05, 0.02) + (0.01 + 0.002) * u + 0.03 * u,
+                               Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), u));
+  const auto c = world.Closest(capsule, X_WS, box, 0.1);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->distance, 0.002, 1e-6);
+  EXPECT_NEAR((c->n_push_W - u).norm(), 0, 1e-6);
+  // inside a face the push is the face's normal
+  const auto f = world.Closest(capsule, Pose({0.01, 0.005, 0.035},
+                                             Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()))),
+                               box, 0.1);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR((f->n_push_W - Vector3d::UnitZ()).norm(), 0, 1e-9);
+}
+
 TEST_P(BoxWorld, SignOfTheDistanceFlipsJustAtContact) {
   // probing just below and just above touching, as FCL's tests probe a tolerance
   CollisionWorld world(GetParam());
@@ -325,6 +360,12 @@ void ExpectFastMatchesReference(const std::shared_ptr<const CollisionMesh>& mesh
       // on the same triangle, away from the core lying in its plane, the normals are the same
       const Vector3d n_W = X_WM.linear() * (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]);
       const Vector3d dir = (f->p_WS - f->p_WM).normalized() * (f->distance > 0 ? 1 : -1);
+      // the push direction is the pair's direction, Bullet's GJK normal to its accuracy (GJK
+      // stops early: measured up to 0.025 rad off on the sphere's facets)
+      if (f->distance > 1e-4) {
+        EXPECT_NEAR((f->n_push_W - dir).norm(), 0, 1e-6) << i;
+        EXPECT_NEAR((f->n_push_W - r->n_push_W).norm(), 0, 5e-2) << i;
+      }
       if (f->triangle == r->triangle && std::abs(n_W.normalized().dot(dir)) > 1e-3) {
         EXPECT_NEAR((f->n_W - r->n_W).norm(), 0, 1e-9) << i;
         EXPECT_GT(f->n_W.dot(dir), 0) << i;
@@ -335,6 +376,7 @@ void ExpectFastMatchesReference(const std::shared_ptr<const CollisionMesh>& mesh
     }
     if (f->distance < 0) ++touching;
     EXPECT_NEAR(f->n_W.norm(), 1, 1e-12);
+    EXPECT_NEAR(f->n_push_W.norm(), 1, 1e-12);
     for (const double margin : {0.0, 0.002}) {
       const bool hit = fast.Intersects(s.shape, s.X_WS, 0, margin);
       // exact against the fast distance, and against Bullet away from its GJK error

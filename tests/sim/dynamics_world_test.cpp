@@ -101,24 +101,46 @@ TEST(DynamicsWorld, LinearDriveMovesTheChildAlongTheJointAxisToItsTarget) {
 }
 
 // A 0.1 kg capsule on a slider along x, pulled along -x by a 9.81 m/s^2 field (0.981 N) and
-// pushed along +x by its drive's 2 N feed-forward, capped at max_effort: the offset after 1 s.
-double SliderOffset(double max_effort) {
-  DynamicsWorld w({1.0 / 240, 20});
+// pushed along +x by its drive's 2 N feed-forward, capped at max_effort: the joint's index.
+int AddSlider(DynamicsWorld& w, double max_effort) {
   const int body = w.AddBody(Capsule(0.0));
   JointParams j;
   j.child = body;
   j.axes[0].lower = -0.05;
   j.axes[0].upper = 0.05;
   j.axes[0].drive = JointAxis::Drive{0.0, 2.0, 1.0, max_effort, 0.02};
-  w.AddJoint(j);
   w.SetBodyAcceleration(body, Vector3d(-9.81, 0, 0));
+  return w.AddJoint(j);
+}
+
+// The slider's offset after 1 s.
+double SliderOffset(double max_effort) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const int joint = AddSlider(w, max_effort);
   for (int s = 0; s < 240; ++s) w.Step();
-  return w.JointPosition(0, 0);
+  return w.JointPosition(joint, 0);
 }
 
 TEST(DynamicsWorld, LinearDrivePushesWithItsFeedForwardForceButNeverBeyondItsMaxEffort) {
   EXPECT_NEAR(SliderOffset(3.0), 0.05, 1e-3);    // 2 N > 0.981 N: pushed to the upper stop
   EXPECT_NEAR(SliderOffset(0.5), -0.05, 1e-3);   // capped at 0.5 N: the field wins
+}
+
+TEST(DynamicsWorld, JointDriveFeedForwardCanBeSetAxisByAxis) {
+  // the slider's 2 N feed-forward replaced by 0.5 N: the 0.981 N field wins; by 1.5 N: the drive
+  DynamicsWorld w({1.0 / 240, 20});
+  const int joint = AddSlider(w, 3.0);
+  w.SetJointDriveFeedforward(joint, 0, 0.5);
+  for (int s = 0; s < 240; ++s) w.Step();
+  EXPECT_NEAR(w.JointPosition(joint, 0), -0.05, 1e-3);
+  w.SetJointDriveFeedforward(joint, 0, 1.5);
+  for (int s = 0; s < 240; ++s) w.Step();
+  EXPECT_NEAR(w.JointPosition(joint, 0), 0.05, 1e-3);
+  // an undriven axis, a joint that does not exist, a non-finite value
+  EXPECT_THROW(w.SetJointDriveFeedforward(joint, 1, 1.0), InputError);
+  EXPECT_THROW(w.SetJointDriveFeedforward(joint + 1, 0, 1.0), InputError);
+  EXPECT_THROW(w.SetJointDriveFeedforward(-1, 0, 1.0), InputError);
+  EXPECT_THROW(w.SetJointDriveFeedforward(joint, 0, std::nan("")), InputError);
 }
 
 // 40 capsules, each hinged to the world and turned by its drive for 0.25 s: the angles reached.

@@ -212,7 +212,8 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
       "          max_samples: 50, contact_tolerance_mm: 0.2, reference: yes}",
       "quality: {mu: 0.7, edges: 12, torque_scale: half_bbox, torque_origin: [0, 0, 0.1]}",
       "shake: {enabled: true, top: 3, slip_mm: 5, slip_deg: 20, max_finger_force_n: 40,",
-      "        collision: exact, solver_iterations: 60, grip_safety: 2}",
+      "        collision: exact, solver_iterations: 60, grip_safety: 2, grip_reflex: no,",
+      "        follow_load: false}",
       "color: {method: psd, red_mm: 10, blue_mm: 30, cone_deg: 20}",
       "render: {size: [640, 480], view: top, camera: {eye: [1, 0, 1], target: [0, 0, 0]}}",
       "output: {dir: out/demo, top: 4, png: false}",
@@ -251,6 +252,8 @@ TEST(SceneValues, EverySectionIsReadIntoItsFields) {
   EXPECT_EQ(s.shake.params.mode, ShakeMode::kExactMesh);
   EXPECT_EQ(s.shake.params.solver_iterations, 60);
   EXPECT_DOUBLE_EQ(s.shake.params.grip_safety, 2.0);
+  EXPECT_FALSE(s.shake.params.grip_reflex);
+  EXPECT_FALSE(s.shake.params.follow_load);
   EXPECT_EQ(s.color.params.method, sim::FeasibilityMethod::kPointwiseShortestDistance);
   EXPECT_DOUBLE_EQ(s.color.red, 0.01);
   EXPECT_NEAR(s.color.params.cone_half_angle, 20 * kPi / 180, 1e-12);

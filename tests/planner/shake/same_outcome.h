@@ -22,6 +22,7 @@ inline void ExpectBitwiseSameOutcome(const ShakeOutcome& a, const ShakeOutcome& 
   EXPECT_EQ(a.max_contact_offset_m, b.max_contact_offset_m);
   EXPECT_EQ(a.collision_shape, b.collision_shape);
   EXPECT_EQ(a.squeeze_n, b.squeeze_n);
+  EXPECT_EQ(a.reflex_trials, b.reflex_trials);
   EXPECT_EQ(a.worst_time_s, b.worst_time_s);
 }
 

@@ -37,6 +37,14 @@ ShakeParams FastParams(double mu) {
   return p;
 }
 
+ShakeParams LinksParams(double mu) {
+  ShakeParams p = FastParams(mu);
+  p.mode = ShakeMode::kExactLinks;
+  p.timestep_s = kLinksTimestep;
+  p.solver_iterations = kLinksSolverIterations;
+  return p;
+}
+
 TEST(ShakeTest, BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections) {
   // squeeze 1.4 m (g + a) / mu = 5.2 N, carried by friction 2 mu (F/2) = 4.1 N > m g = 2 N
   const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), FastParams(0.8));
@@ -80,6 +88,66 @@ TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
   EXPECT_GT(t_gravity, 0);
   EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 4.8) + p.ramp_s);
   EXPECT_GE(r.outcome.slip_m, p.slip_m);
+}
+
+TEST(ShakeTest, EachTrialIsSqueezedAsHardAsItsLoadNeedsAtTheContacts) {
+  // a person's grip for the load at each digit (ShakeParams::grip_safety): gravity along the
+  // pads' axis is carried by their normal forces, so the far pad only has to stay on (a squeeze
+  // of m g); across it by friction with the 40% margin at each pad (1.4 m g / mu); the shake
+  // adds its amplitude (1.4 m (g + a) / mu)
+  for (const ShakeMode mode : {ShakeMode::kExactMesh, ShakeMode::kExactLinks}) {
+    ShakeParams p = mode == ShakeMode::kExactMesh ? FastParams(0.8) : LinksParams(0.8);
+    const double m = 0.2;
+    const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(m), p);
+    ASSERT_EQ(r.phases.size(), 7u);
+    EXPECT_NEAR(r.phases[0].squeeze_n, m * 9.81, 1e-6) << r.phases[0].name;
+    EXPECT_NEAR(r.phases[1].squeeze_n, m * 9.81, 1e-6) << r.phases[1].name;
+    for (int k = 2; k < 6; ++k)
+      EXPECT_NEAR(r.phases[k].squeeze_n, 1.4 * m * 9.81 / 0.8, 1e-6) << r.phases[k].name;
+    EXPECT_NEAR(r.phases[6].squeeze_n, 1.4 * m * (9.81 + 5) / 0.8, 1e-6);
+    EXPECT_DOUBLE_EQ(r.outcome.squeeze_n, r.phases[6].squeeze_n);
+    // twice the mass, twice the grip (the caps are far)
+    const ShakeReport heavy = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(2 * m), p);
+    for (int k = 0; k < 7; ++k)
+      EXPECT_NEAR(heavy.phases[k].squeeze_n, 2 * r.phases[k].squeeze_n, 1e-6) << r.phases[k].name;
+  }
+}
+
+TEST(ShakeLinks, DrivesThatFollowTheLoadHoldThePartStillerThanTheirStiffnessAlone) {
+  // gravity along the pads' axis: the near pad pushes the weight back at once instead of
+  // yielding until its stiffness does (ShakeParams::follow_load)
+  ShakeParams p = LinksParams(0.8);
+  const ShakeReport follow = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), p);
+  p.follow_load = false;
+  const ShakeReport stiff = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.5), p);
+  EXPECT_TRUE(follow.outcome.passed) << follow.outcome.verdict;
+  EXPECT_LT(follow.phases[0].slip_m, 0.5 * stiff.phases[0].slip_m);
+  EXPECT_LT(follow.phases[1].slip_m, 0.5 * stiff.phases[1].slip_m);
+}
+
+TEST(ShakeTest, GripReflexTightensTheSqueezeAfterASlip) {
+  // a grip without a safety margin (grip_safety 1: at the slip force), its load held by the
+  // drives' stiffness (follow_load off), lets the box creep under gravity across the pads; the
+  // reflex (links mode) raises the squeeze to 70% of the caps 70 ms after the slip, over 0.1 s,
+  // and the creep beyond the slip that set it off is cut
+  ShakeParams p = LinksParams(0.3);
+  p.grip_safety = 1.0;
+  p.follow_load = false;
+  p.duration_s = 1.0;
+  p.oscillation_s = 0;
+  const ShakeReport reflex = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  p.grip_reflex = false;
+  const ShakeReport steady = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(0.2), p);
+  EXPECT_EQ(steady.outcome.reflex_trials, 0);
+  EXPECT_GE(reflex.outcome.reflex_trials, 1);
+  for (std::size_t k = 0; k < reflex.phases.size(); ++k) {
+    const ShakePhase& a = reflex.phases[k];
+    if (!a.reflex_at_s) continue;
+    // set off by a slip once gravity acted, never during the squeeze
+    EXPECT_GT(*a.reflex_at_s, a.start_s + p.settle_s) << a.name;
+    EXPECT_LT(a.slip_m - p.reflex_slip_m, 0.75 * (steady.phases[k].slip_m - p.reflex_slip_m))
+        << a.name;
+  }
 }
 
 TEST(ShakeTest, SqueezeBeyondTheJointCapsIsScaledDownAsAWhole) {
@@ -194,11 +262,12 @@ TEST(ShakeTest, StripOfAFailedGraspIsItsFailingTrialsStartItsFallAndThePartAfter
   EXPECT_EQ(m[1].t_s, *r.outcome.time_to_fall_s);
   EXPECT_GT(m[1].slip_m, p.slip_m);
   // run on unjudged for strip_after_fall_s: the box has fallen along palm +x onto the far pad,
-  // which stood 12 mm off its face
+  // which stood 12 mm off its face and yields a little under it (its squeeze is m g here)
   EXPECT_EQ(m[2].label, "after fall");
   EXPECT_NEAR(m[2].t_s, m[1].t_s + p.strip_after_fall_s, 1e-9);
   EXPECT_GE(m[2].slip_m, m[1].slip_m);
-  EXPECT_NEAR(m[2].D_W.translation().x(), 0.012, 0.001);
+  EXPECT_GT(m[2].D_W.translation().x(), 0.011);
+  EXPECT_LT(m[2].D_W.translation().x(), 0.015);
   EXPECT_GT(m[2].D_W.translation().x(), m[1].D_W.translation().x());
 }
 
@@ -269,14 +338,6 @@ TEST(ShakeTest, IsDeterministic) {
 // The links mode (ShakeMode::kExactLinks): each pad its own body on three drives capped by its
 // joint through J^T. Pushing along x at the contact, 40 mm above the joint, the 1 N m joint
 // holds 25 N; along z (8 mm of lever) and y (none) the pad's bones carry 100 N.
-ShakeParams LinksParams(double mu) {
-  ShakeParams p = FastParams(mu);
-  p.mode = ShakeMode::kExactLinks;
-  p.timestep_s = kLinksTimestep;
-  p.solver_iterations = kLinksSolverIterations;
-  return p;
-}
-
 TEST(ShakeLinks, CapsEachDriveByItsJointOverItsLever) {
   const GraspResult g = PadGrasp();
   const hand::HandModel& hand = PadHand();
