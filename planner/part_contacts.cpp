@@ -5,7 +5,6 @@ namespace graspsim::planner {
 
 std::vector<Contact> PartContacts(const PlanModel& m, const sim::CollisionWorld& world,
                                   const std::vector<Eigen::Isometry3d>& X_WL, double distance) {
-  const PlanRequest& req = m.request;
   std::vector<Contact> contacts;
   for (int l = 0; l < m.hand.num_links(); ++l) {
     std::optional<sim::ShapeMeshContact> best;

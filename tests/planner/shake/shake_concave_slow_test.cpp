@@ -73,8 +73,9 @@ TEST(ShakeConcaveParts, ExactMeshKeepsEveryPlannedContactOnTheSurfaceWhereTheHul
     // the mug's 6 best grasps reach 0.86 mm and the T handle's 8.8 mm inside the hull
     // (measured); the exact mesh keeps them on the surface. (The L-bracket's best grasps hold
     // its outer edges since the contact normals became the physical ones, session 13: 0.006 mm.)
-    if (std::string(c.name) != "L-bracket at its inner corner")
+    if (std::string(c.name) != "L-bracket at its inner corner") {
       EXPECT_GT(hull_offset, 2e-4) << c.name << ": the hull holds these contacts inside it";
+    }
   }
 }
 
