@@ -534,7 +534,8 @@ std::optional<ShapeMeshContact> CollisionWorld::Closest(const ConvexShape& shape
   // the core's offset from the triangle is the push direction while it is clear of the mesh;
   // below a micrometre (the core touching the triangle) its direction is noise
   const Vector3d d_M = best_cp.p - best_cp.q;
-  c.n_push_W = best_cp.distance > 1e-6 ? Vector3d(e.X_WM.linear() * (d_M / best_cp.distance)) : c.n_W;
+  const double gap = d_M.norm();
+  c.n_push_W = gap > 1e-6 ? Vector3d(e.X_WM.linear() * (d_M / gap)) : c.n_W;
   c.distance = c_M.distance;
   c.triangle = best_triangle;
   return c;
