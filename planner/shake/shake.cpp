@@ -474,7 +474,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
     std::optional<double> at;
   } reflex;
   // (links mode only: the articulated hand of the exact mode lets go of the part when its
-  // squeeze rises under load, measured: the ball's 10 best held 10 without it, 0 with it)
+  // squeeze rises under load, measured: the ball's 10 best held 9 without it, 0 with it)
   reflex.on = p.mode == ShakeMode::kExactLinks && p.grip_reflex && rig.reflex_scale > 1;
   const auto tighten = [&](long s) {
     if (!reflex.on || s <= settle_steps) return;

@@ -127,7 +127,7 @@ struct ShakeParams {
   /// increase about 70 ms after the slip (Johansson & Westling 1987, Exp Brain Res 66:141). The
   /// rise time and the thresholds are our assumptions. false: the squeeze stays as set. (Not in
   /// the exact mode: its articulated hand lets go of the part when the squeeze rises under
-  /// load; measured on the ball's 10 best Spherical Grip grasps: 10 held without, 0 with it.)
+  /// load; measured on the ball's 10 best Spherical Grip grasps: 9 held without, 0 with it.)
   bool grip_reflex = true;
   /// Links mode: each contact link's drive also presses its share of the load the part feels,
   /// in phase with it (the least-norm contact forces that hold the part's weight and shake about
