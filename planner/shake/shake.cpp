@@ -401,13 +401,13 @@ double LimitRatio(double slip_m, double angle_rad, const ShakeParams& p) {
 
 // Runs one phase in a fresh world from the grasped pose; fills the phase's results. When
 // `offset` is given, it receives the largest distance of a planned contact from the part's
-// collision surface, and `squeeze` the rig's squeeze; with p.record_period_s > 0 the part's
+// collision surface (its squeeze goes to ph.squeeze_n); with p.record_period_s > 0 the part's
 // motion relative to the palm is appended to `frames` (as phase `index`); with `moments`, the
 // strip's moments of the phase (after the phase's results are fixed, a fall runs on unjudged
 // for p.strip_after_fall_s).
 void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
-              double* squeeze, int index, std::vector<ShakeFrame>& frames,
+              int index, std::vector<ShakeFrame>& frames,
               PhaseMoments* moments) {
   // exact and links modes: the part stays on its exact mesh and the hand moves
   const bool exact = p.mode != ShakeMode::kConvexHull;
@@ -434,7 +434,6 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       *offset = std::max(*offset, std::abs(w.SurfaceDistance(rig.part, c)));
   }
   ph.squeeze_n = rig.squeeze_n;
-  if (squeeze) *squeeze = std::max(*squeeze, rig.squeeze_n);
   // the moving body: the palm (exact mode; the part stays) or the part (hull mode)
   const int mover = exact ? rig.palm : rig.part;
   const Isometry3d X_WM0 = w.BodyPose(mover);
@@ -688,12 +687,12 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   ShakeReport report;
   report.phases = MakePhases(grasp.X_WH(), params);
   std::vector<PhaseMoments> moments(params.record_strip ? report.phases.size() : 0);
-  double timeline = 0, offset = 0, squeeze = 0;
+  double timeline = 0, offset = 0;
   for (std::size_t i = 0; i < report.phases.size(); ++i) {
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
     RunPhase(grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
-             &squeeze, static_cast<int>(i), report.trajectory,
+             static_cast<int>(i), report.trajectory,
              params.record_strip ? &moments[i] : nullptr);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
@@ -704,8 +703,10 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   if (params.record_strip) report.outcome.strip_frames = StripMoments(report.phases, moments, params);
   report.outcome.contacts_planned = grasp.contact_link_count;
   report.outcome.max_contact_offset_m = offset;
-  report.outcome.squeeze_n = squeeze;
-  for (const ShakePhase& ph : report.phases) report.outcome.reflex_trials += ph.reflex_at_s ? 1 : 0;
+  for (const ShakePhase& ph : report.phases) {
+    report.outcome.squeeze_n = std::max(report.outcome.squeeze_n, ph.squeeze_n);
+    report.outcome.reflex_trials += ph.reflex_at_s ? 1 : 0;
+  }
   report.outcome.collision_shape =
       params.mode == ShakeMode::kConvexHull ? "convex hull" : "exact mesh";
   return report;

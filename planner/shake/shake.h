@@ -129,16 +129,16 @@ struct ShakeParams {
   /// the exact mode: its articulated hand lets go of the part when the squeeze rises under
   /// load; measured on the ball's 10 best Spherical Grip grasps: 9 held without, 0 with it.)
   bool grip_reflex = true;
+  double reflex_slip_m = 0.001;
+  double reflex_slip_rad = 0.017453292519943295;  // 1 deg
+  double reflex_latency_s = 0.07;
+  double reflex_rise_s = 0.1;
   /// Links mode: each contact link's drive also presses its share of the load the part feels,
   /// in phase with it (the least-norm contact forces that hold the part's weight and shake about
   /// its centre of mass, plus the field on the link itself): the anticipatory coupling of grip
   /// and load forces (Flanagan & Wing 1993). false: the drives press the squeeze only and the
   /// load is held by their stiffness as the link is pushed from its place.
   bool follow_load = true;
-  double reflex_slip_m = 0.001;
-  double reflex_slip_rad = 0.017453292519943295;  // 1 deg
-  double reflex_latency_s = 0.07;
-  double reflex_rise_s = 0.1;
   /// Largest joint torques, the fingers' maximal strength. Purves & Berme (1980, J Biomed Eng
   /// 2:285) measured the index finger's joint loads while twisting a jar lid as hard as people
   /// could: up to 1.0 N m at the MCP and 0.6 N m at the PIP joint, abduction "of comparable
@@ -206,7 +206,7 @@ struct ShakePhase {
   int contacts_touching_at_end = 0;        ///< contact links touching the part at its end
   double squeeze_n = 0;                    ///< the squeeze the hand aimed for in this trial (N)
   std::optional<double> reflex_at_s;       ///< timeline time of the slip that set off the grip
-                                           ///< reflex (exact and links modes), if one did
+                                           ///< reflex (links mode), if one did
 };
 
 /// One recorded instant of the test (ShakeParams::record_period_s): where the part is relative

@@ -77,15 +77,6 @@ double NormalSum(const PreparedGrasp& grasp) {
   return sum;
 }
 
-// Exact and links modes: the squeeze a person would use for the trial (ShakeParams::
-// grip_safety), N of summed normal force of the balanced squeeze: the smallest s at which, for
-// every field a_W of the trial, each contact link's force s b + l stays inside its friction
-// cone narrowed by the safety margin (mu / grip_safety), b being its balanced squeeze force per
-// N and l its share of the load: the least-norm contact forces that hold the part's m a_W
-// about its centre of mass. At least min_grip_force_n; at most kMaxGrip (a load the contacts
-// cannot hold at any squeeze, e.g. along the axis of a two-point grasp).
-constexpr double kMaxGrip = 1e5;
-
 // The contact links of every hand, in order, and the least-norm contact forces (3 per link, W)
 // that exert a wrench (force, torque about the part's centre of mass, W) on the part: the
 // pseudo-inverse of the grasp matrix, 3n x 6.
@@ -107,13 +98,20 @@ Eigen::MatrixXd LoadShares(const std::vector<const ContactLink*>& links, const P
   return Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(G).pseudoInverse();
 }
 
+// Exact and links modes: the squeeze a person would use for the trial (ShakeParams::
+// grip_safety), N of summed normal force of the balanced squeeze: the smallest s at which, for
+// every field a_W of the trial, each contact link's force s b + l stays inside its friction
+// cone narrowed by the safety margin (mu / grip_safety), b being its balanced squeeze force per
+// N and l its share of the load (`share`: LoadShares of ContactLinks(grasp)) holding the part's
+// m a_W. At least min_grip_force_n; at most kMaxGrip (a load the contacts cannot hold at any
+// squeeze, e.g. along the axis of a two-point grasp).
+constexpr double kMaxGrip = 1e5;
 double GripForce(const PreparedGrasp& grasp, const PreparedPart& part, const ShakeParams& p,
-                 const std::vector<Vector3d>& fields_W) {
+                 const std::vector<Vector3d>& fields_W, const Eigen::MatrixXd& share) {
   const std::vector<const ContactLink*> links = ContactLinks(grasp);
   const int n = static_cast<int>(links.size());
   if (n == 0) return p.min_grip_force_n;
   const double normal_sum = NormalSum(grasp);
-  const Eigen::MatrixXd share = LoadShares(links, part);
   const double mu = std::max(p.mu, 0.05) / p.grip_safety;
   const auto holds = [&](double s, const Eigen::VectorXd& l) {
     for (int i = 0; i < n; ++i) {
@@ -242,7 +240,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
 
   // squeeze forces of the contact links of every hand (N, W), balanced together
   const double normal_sum = NormalSum(grasp);
-  rig.squeeze_n = GripForce(grasp, part, p, fields_W);
+  rig.squeeze_n = GripForce(grasp, part, p, fields_W, LoadShares(ContactLinks(grasp), part));
   // the torque of hand h's squeeze about the joint of its link l at rig.squeeze_n (J^T f over
   // the contacts distal to it)
   const auto squeeze_torque = [&](const PreparedHand& h, int l) {
@@ -259,19 +257,17 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // the squeeze scaled as a whole so that no joint needs more than kSqueezeCapShare of its cap:
   // clamping joints one by one would unbalance it (the hand would push the part away), and the
   // stiffness term keeps the rest of the cap to hold the load
-  double fit_max = kInfinity;  // the scale at which the first joint reaches that share
+  double fit = 1;
   for (std::size_t h = 0; h < grasp.hands.size(); ++h) {
     const hand::HandModel& hand = *grasp.hands[h].model;
     for (int l = 1; l < hand.num_links(); ++l) {
       if (owners[h][l] != l) continue;
       const double cap = JointTorqueLimit(hand.dofs()[hand.links()[l].parent_dof].joint, p);
       const double tau = std::abs(squeeze_torque(grasp.hands[h], l));
-      if (tau > 0 && cap > 0) fit_max = std::min(fit_max, kSqueezeCapShare * cap / tau);
+      if (tau > 0 && cap > 0) fit = std::min(fit, kSqueezeCapShare * cap / tau);
     }
   }
-  const double fit = std::min(1.0, fit_max);
   rig.squeeze_n *= fit;
-  rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
 
   sim::ArticulationParams a;
   a.base.X_WB = part.X_WB;
@@ -386,7 +382,10 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   };
   std::vector<LinkDrive> drives;
   const double normal_sum = NormalSum(grasp);
-  const double squeeze = GripForce(grasp, part, p, fields_W);
+  // each contact link's least-norm share of a load on the part (GripForce, and the drives'
+  // feed-forward below)
+  const Eigen::MatrixXd shares = LoadShares(ContactLinks(grasp), part);
+  const double squeeze = GripForce(grasp, part, p, fields_W, shares);
   int index = -1;
   for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
     const PreparedHand& h = grasp.hands[hi];
@@ -420,9 +419,6 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   const double fit = std::min(1.0, fit_max);
   rig.squeeze_n = squeeze * fit;
   rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
-  // each drive's share of the load: its contact's least-norm share of the part's m g, and the
-  // field on its own link (the palm pulls the link, the link holds the part)
-  const Eigen::MatrixXd shares = LoadShares(ContactLinks(grasp), part);
 
   // the palms, with every link that is not a contact link's body, in the part's principal frame
   sim::BodyParams palm;
@@ -479,6 +475,8 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     LinkLoad load;
     load.joint = world.AddJoint(j);
     load.squeeze_J = fit * d.squeeze;
+    // its share of the load: its contact's share of the part's m g, and the field on its own
+    // link (the palm pulls the link, the link holds the part)
     const Matrix3d R_JW = d.X_WJ.linear().transpose();
     load.load_J = R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
                           link_mass * Matrix3d::Identity());

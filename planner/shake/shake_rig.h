@@ -76,8 +76,8 @@ struct Rig {
   /// body holding each link of each hand (-1: none), link_body[hand][link]
   std::vector<std::vector<int>> link_body;
   double squeeze_n = 0;          ///< total squeeze the hands aim for
-  /// joint-driven modes: the factor on the squeeze at which the first joint (or link drive)
-  /// needs kSqueezeCapShare of its cap, >= 1: how far the grip reflex may raise it
+  /// links mode: the factor on the squeeze at which the first link drive needs
+  /// kSqueezeCapShare of its cap, >= 1: how far the grip reflex may raise it
   double reflex_scale = 1;
   std::vector<LinkLoad> link_loads;  ///< links mode: every contact link's drive
 };
