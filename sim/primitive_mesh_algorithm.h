@@ -1,13 +1,19 @@
 #pragma once
 // Private to sim/: a Bullet collision algorithm for a hand primitive (a capsule or an RSS, as
-// MakeBulletShape builds them) against a triangle mesh. It is Bullet's convex-concave algorithm
-// with one filter: a triangle whose exact distance to the primitive (sim/primitive_distance.h)
-// is larger than the manifold's contact threshold plus kCullSlack_m never reaches GJK, since
-// GJK would add no contact for it. The contacts are those of Bullet's own algorithm; only the
-// cost of the far triangles of the primitive's bounding box is saved. Each primitive-mesh pair
-// keeps the triangles within the cutoff + 1 mm of its core, in the mesh's order, and walks the
-// BVH again only once the core has moved more than 1 mm since: GJK sees the same triangles in
-// the same order as from the mesh (DynamicsWorld.PrimitivesOnAFineMeshMoveBitwiseAsWithBulletsOwnAlgorithm).
+// MakeBulletShape builds them) against a triangle mesh, in place of Bullet's convex-concave
+// algorithm (GJK per triangle of the primitive's bounding box), for the shake test's speed.
+// - Each primitive-mesh pair keeps the triangles within the cutoff + 1 mm of its core, and walks
+//   the BVH again only once the core has moved more than 1 mm since.
+// - Its contacts are those GJK would make, one per triangle within the manifold's contact
+//   threshold, from the exact closest-point kernels of sim/primitive_distance.h: exact where GJK
+//   stops micrometres off. They reach the manifold deepest last, so it always holds the deepest
+//   contact (in the mesh's order Bullet's loses it to a shallower neighbour coming later).
+// - They are made again only once the core has moved 10 um relative to the mesh; until then the
+//   manifold refreshes its points from the bodies' poses, as it does for the points GJK made in
+//   earlier steps (the error bound is in primitive_mesh_algorithm.cpp).
+// - A triangle the core itself touches (a radius deep) goes to GJK and EPA.
+// tests/sim/primitive_mesh_algorithm_test.cpp checks the manifold against the exact deepest
+// contact, and DynamicsWorld's tests the motion against Bullet's own algorithm.
 
 #include <memory>
 

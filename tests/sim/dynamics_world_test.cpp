@@ -9,9 +9,11 @@
 #include <cmath>
 #include <latch>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "sim/error.h"
+#include "sim/primitive_distance.h"
 #include "sim/triangle_mesh.h"
 
 namespace graspsim::sim {
@@ -348,8 +350,14 @@ TriangleMesh WavyFloor() {
   return m;
 }
 
-// Poses after dropping a tilted capsule and an RSS onto the wavy floor and letting them settle.
-std::vector<Isometry3d> DropOnWavyFloor(bool reference) {
+// A tilted capsule and an RSS dropped onto the wavy floor and left to fall for 1 s: their
+// shapes, poses and speeds.
+struct Dropped {
+  std::vector<BodyShape> shapes;
+  std::vector<Isometry3d> X_WB;
+  std::vector<double> speed;
+};
+Dropped DropOnWavyFloor(bool reference) {
   DynamicsWorld w({1.0 / 240, 20, reference});
   w.AddStaticMesh(CollisionMesh::Build(WavyFloor()), Isometry3d::Identity(), 0.5, 1, 2);
   BodyParams c = Capsule(0.03);
@@ -362,17 +370,51 @@ std::vector<Isometry3d> DropOnWavyFloor(bool reference) {
   const int bodies[2] = {w.AddBody(c), w.AddBody(r)};
   for (int b : bodies) w.SetBodyAcceleration(b, Vector3d(0, 0, -9.81));
   for (int s = 0; s < 240; ++s) w.Step();
-  return {w.BodyPose(bodies[0]), w.BodyPose(bodies[1])};
+  Dropped d;
+  for (int i = 0; i < 2; ++i) {
+    d.shapes.push_back((i ? r : c).shapes[0]);
+    d.X_WB.push_back(w.BodyPose(bodies[i]));
+    d.speed.push_back(w.BodyVelocity(bodies[i]).norm());
+  }
+  return d;
 }
 
-TEST(DynamicsWorld, PrimitivesOnAFineMeshMoveBitwiseAsWithBulletsOwnAlgorithm) {
-  // the fast algorithm skips only triangles GJK would give no contact for
-  const std::vector<Isometry3d> fast = DropOnWavyFloor(false), reference = DropOnWavyFloor(true);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_LT(fast[i].translation().z(), 0.02) << i;  // it fell onto the floor
-    EXPECT_EQ(fast[i].translation(), reference[i].translation()) << i;
-    EXPECT_EQ(fast[i].linear(), reference[i].linear()) << i;
+// Signed distance (m) of `shape` on a body at X_WB from the triangles of `mesh`: the exact
+// minimum over them (its core stays clear of the mesh here).
+double SignedDistance(const BodyShape& shape, const Isometry3d& X_WB, const TriangleMesh& mesh) {
+  const Isometry3d X_SW = (X_WB * shape.X_BS).inverse();
+  double d = 1e9;
+  for (const auto& t : mesh.triangles) {
+    const Vector3d a = X_SW * mesh.vertices[t[0]], b = X_SW * mesh.vertices[t[1]],
+                   c = X_SW * mesh.vertices[t[2]];
+    if (const auto* capsule = std::get_if<sim::Capsule>(&shape.shape)) {
+      const Vector3d e(0, 0, capsule->half_length());
+      d = std::min(d, SegmentTriangleClosest(-e, e, a, b, c).distance - capsule->radius());
+    } else {
+      const auto& rss = std::get<Rss>(shape.shape);
+      d = std::min(d, RectangleTriangleClosest(rss.half_x(), rss.half_y(), a, b, c).distance -
+                          rss.radius());
+    }
   }
+  return d;
+}
+
+TEST(DynamicsWorld, PrimitivesDroppedOnAFineMeshLieOnItAsWithBulletsOwnAlgorithm) {
+  // the analytic contacts are GJK's up to its micrometre tolerance and keep the deepest one
+  // (tests/sim/primitive_mesh_algorithm_test.cpp); the bodies roll a little differently on the
+  // waves (both still roll slowly at 1 s, and on for seconds, with Bullet's own too), but both
+  // lie on the surface, neither sunk into it, close to where the other does
+  const TriangleMesh floor = WavyFloor();
+  const Dropped fast = DropOnWavyFloor(false), reference = DropOnWavyFloor(true);
+  for (const Dropped* d : {&fast, &reference})
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LT(d->speed[i], 0.05) << i;
+      const double gap = SignedDistance(d->shapes[i], d->X_WB[i], floor);
+      EXPECT_LT(gap, 5e-5) << i;   // touching the floor
+      EXPECT_GT(gap, -2e-4) << i;  // not sunk into it
+    }
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LT((fast.X_WB[i].translation() - reference.X_WB[i].translation()).norm(), 3e-3) << i;
 }
 
 TEST(DynamicsWorld, HullOfManyPointsFallsAsBulletsHullShapeOnAMesh) {
