@@ -43,7 +43,9 @@ struct DynamicsParams {
   int solver_iterations = 30;     ///< sequential-impulse iterations per step, >= 1
   /// Bullet's own collision algorithms (the implementation before issue 11, for benchmarks):
   /// every triangle of a primitive's bounds through GJK, hull support by a dot product with
-  /// every vertex. Same contacts up to the hull's ties, slower.
+  /// every vertex. Slower; the hull's contacts are the same up to its ties, a primitive's on a
+  /// mesh are GJK's (micrometres off the exact ones the fast algorithm makes, and in the mesh's
+  /// order, which can lose the deepest: sim/primitive_mesh_algorithm.h).
   bool reference_collision = false;
 };
 
