@@ -15,6 +15,7 @@
 #include "sim/error.h"
 #include "sim/primitive_distance.h"
 #include "sim/triangle_mesh.h"
+#include "tests/sim/mesh_test_shapes.h"
 
 namespace graspsim::sim {
 namespace {
@@ -332,24 +333,6 @@ TEST(DynamicsWorld, RejectsAnArticulationLinkWhoseParentComesLater) {
 namespace graspsim::sim {
 namespace {
 
-// A wavy floor of 2 x 60 x 60 triangles over [-0.1, 0.1]^2 (waves of 2 mm), its top at z ~ 0.
-TriangleMesh WavyFloor() {
-  TriangleMesh m;
-  const int n = 60;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) {
-      const double x = -0.1 + 0.2 * i / n, y = -0.1 + 0.2 * j / n;
-      m.vertices.emplace_back(x, y, 0.002 * std::sin(90 * x) * std::cos(70 * y));
-    }
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + n + 1;
-      m.triangles.push_back({a, b, b + 1});
-      m.triangles.push_back({a, b + 1, a + 1});
-    }
-  return m;
-}
-
 // A tilted capsule and an RSS dropped onto the wavy floor and left to fall for 1 s: their
 // shapes, poses and speeds.
 struct Dropped {
@@ -359,7 +342,7 @@ struct Dropped {
 };
 Dropped DropOnWavyFloor(bool reference) {
   DynamicsWorld w({1.0 / 240, 20, reference});
-  w.AddStaticMesh(CollisionMesh::Build(WavyFloor()), Isometry3d::Identity(), 0.5, 1, 2);
+  w.AddStaticMesh(CollisionMesh::Build(testing::WavyFloor()), Isometry3d::Identity(), 0.5, 1, 2);
   BodyParams c = Capsule(0.03);
   c.X_WB.linear() = Eigen::AngleAxisd(0.3, Vector3d(1, 1, 0).normalized()).toRotationMatrix();
   c.group = 2;
@@ -404,7 +387,7 @@ TEST(DynamicsWorld, PrimitivesDroppedOnAFineMeshLieOnItAsWithBulletsOwnAlgorithm
   // (tests/sim/primitive_mesh_algorithm_test.cpp); the bodies roll a little differently on the
   // waves (both still roll slowly at 1 s, and on for seconds, with Bullet's own too), but both
   // lie on the surface, neither sunk into it, close to where the other does
-  const TriangleMesh floor = WavyFloor();
+  const TriangleMesh floor = testing::WavyFloor();
   const Dropped fast = DropOnWavyFloor(false), reference = DropOnWavyFloor(true);
   for (const Dropped* d : {&fast, &reference})
     for (int i = 0; i < 2; ++i) {

@@ -29,6 +29,25 @@ inline TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
+/// A 20 cm square floor of 60 x 60 x 2 triangles in z ~ 0 with 2 mm waves (curved every way,
+/// edges at every angle), winding +z: a fine mesh for contact tests.
+inline TriangleMesh WavyFloor() {
+  TriangleMesh m;
+  const int n = 60;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double x = -0.1 + 0.2 * i / n, y = -0.1 + 0.2 * j / n;
+      m.vertices.emplace_back(x, y, 0.002 * std::sin(90 * x) * std::cos(70 * y));
+    }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + n + 1;
+      m.triangles.push_back({a, b, b + 1});
+      m.triangles.push_back({a, b + 1, a + 1});
+    }
+  return m;
+}
+
 inline TriangleMesh UnitCube() { return Box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()); }
 
 /// UV sphere of radius r about c with `stacks` rings and `slices` segments, outward.

@@ -9,7 +9,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <optional>
 #include <random>
@@ -22,30 +21,13 @@
 #include "sim/primitive_distance.h"
 #include "sim/shapes.h"
 #include "sim/triangle_mesh.h"
+#include "tests/sim/mesh_test_shapes.h"
 
 namespace graspsim::sim {
 namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
-
-// A 20 cm square floor of 7200 triangles with 2 mm waves (curved every way, edges at every angle).
-TriangleMesh WavyFloor() {
-  TriangleMesh m;
-  const int n = 60;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) {
-      const double x = -0.1 + 0.2 * i / n, y = -0.1 + 0.2 * j / n;
-      m.vertices.emplace_back(x, y, 0.002 * std::sin(90 * x) * std::cos(70 * y));
-    }
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + n + 1;
-      m.triangles.push_back({a, b, b + 1});
-      m.triangles.push_back({a, b + 1, a + 1});
-    }
-  return m;
-}
 
 // A collision world holding the floor and one primitive, with the analytic algorithm or
 // Bullet's own.
@@ -175,7 +157,7 @@ std::optional<Pair::Point> ExactDeepest(const TriangleMesh& floor,
 // deepest of what GJK gives in the mesh's order: a shallower neighbour that comes later replaces
 // it, on the wavy floor in about 45% of the poses, by up to 76 um; so it is never deeper).
 void ExpectTheExactDeepestContact(const std::variant<Capsule, Rss>& primitive, unsigned seed) {
-  const TriangleMesh mesh = WavyFloor();
+  const TriangleMesh mesh = testing::WavyFloor();
   const auto floor = CollisionMesh::Build(mesh);
   Pair fast(*floor, primitive, true), reference(*floor, primitive, false);
   const double threshold = fast.Threshold();
@@ -210,7 +192,7 @@ TEST(PrimitiveMeshAlgorithm, ContactsKeptOverATinyMoveStayWithinTheirErrorBound)
   // a move of 8 um (under the 10 um after which contacts are made again) keeps the manifold's
   // points and refreshes them; their depth is then off the fresh contact's by under
   // move^2 / (2 x radius of curvature) plus the move times the normal's turn: well under 0.1 um
-  const TriangleMesh mesh = WavyFloor();
+  const TriangleMesh mesh = testing::WavyFloor();
   const auto floor = CollisionMesh::Build(mesh);
   const Capsule capsule(0.008, 0.02);
   Pair kept(*floor, capsule, true);
