@@ -260,9 +260,13 @@ int Agreement(int argc, char** argv) {
   std::FILE* csv = csv_path.empty() ? nullptr : std::fopen(csv_path.c_str(), "w");
   if (!csv_path.empty() && !csv)
     throw std::runtime_error(csv_path + ": cannot write the CSV (" + std::strerror(errno) + ")");
-  if (csv) std::fprintf(csv, "case,mode,id,epsilon,force_closure,contacts,passed,offset_mm,verdict\n");
-  std::printf("| part (grip) | mode | FC | non-FC | FC+p | nFC+p | agree | max off | CPU s/grasp |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  if (csv)
+    std::fprintf(csv, "case,mode,id,epsilon,force_closure,contacts,passed,offset_mm,"
+                      "grip_needed_n,strength_limited_trials,verdict\n");
+  // FC-f>s: force-closure grasps that failed in a trial whose squeeze the fingers' strength held
+  // below what its load needs (they lose to the torque caps)
+  std::printf("| part (grip) | mode | FC | non-FC | FC+p | nFC+p | FC-f>s | agree | max off | CPU s/grasp |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (StudyCase& c : StudyCases(Flag(argc, argv, "case", ""), Flag(argc, argv, "grip", ""))) {
     c.request.settings.grasps = 200;
     c.request.settings.time_s.reset();
@@ -318,17 +322,19 @@ int Agreement(int argc, char** argv) {
       const std::clock_t t0 = std::clock();
       const auto reports = graspsim::planner::ShakeGrasps(c.hand, chosen, c.part, p, threads);
       const double cpu = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-      int fc_pass = 0, non_pass = 0, fc_strips = 0, non_strips = 0;
+      int fc_pass = 0, non_pass = 0, fc_strong = 0, fc_strips = 0, non_strips = 0;
       double offset = 0;
       for (std::size_t i = 0; i < chosen.size(); ++i) {
         const graspsim::planner::ShakeOutcome& o = reports[i].outcome;
         (chosen[i].force_closure ? fc_pass : non_pass) += o.passed;
+        fc_strong += chosen[i].force_closure && !o.passed &&
+                     o.verdict.find("the fingers' strength gives") != std::string::npos;
         offset = std::max(offset, o.max_contact_offset_m);
         if (csv)
-          std::fprintf(csv, "\"%s\",%s,%d,%.6g,%d,%zu,%d,%.3f,\"%s\"\n", c.name.c_str(), mode.c_str(),
-                       chosen[i].id, chosen[i].epsilon, chosen[i].force_closure ? 1 : 0,
+          std::fprintf(csv, "\"%s\",%s,%d,%.6g,%d,%zu,%d,%.3f,%.3f,%d,\"%s\"\n", c.name.c_str(),
+                       mode.c_str(), chosen[i].id, chosen[i].epsilon, chosen[i].force_closure ? 1 : 0,
                        chosen[i].contacts.size(), o.passed ? 1 : 0, 1e3 * o.max_contact_offset_m,
-                       o.verdict.c_str());
+                       o.grip_needed_n, o.strength_limited_trials, o.verdict.c_str());
         int& strips = chosen[i].force_closure ? fc_strips : non_strips;
         if (renderer && chosen[i].force_closure != o.passed && strips < strips_per) {
           ++strips;
@@ -347,8 +353,8 @@ int Agreement(int argc, char** argv) {
         }
       }
       const int agree = fc_pass + (non - non_pass);
-      std::printf("| %s | %s | %d | %d | %d | %d | %.0f%% | %.2f mm | %.2f |\n", c.name.c_str(),
-                  mode.c_str(), fc, non, fc_pass, non_pass,
+      std::printf("| %s | %s | %d | %d | %d | %d | %d | %.0f%% | %.2f mm | %.2f |\n", c.name.c_str(),
+                  mode.c_str(), fc, non, fc_pass, non_pass, fc_strong,
                   chosen.empty() ? 0.0 : 100.0 * agree / chosen.size(), 1e3 * offset,
                   chosen.empty() ? 0.0 : cpu / chosen.size());
       std::fflush(stdout);

@@ -374,7 +374,9 @@ json ShakeJson(const ShakeOutcome& k) {
           {"max_contact_offset_m", k.max_contact_offset_m},
           {"collision_shape", k.collision_shape},
           {"squeeze_n", k.squeeze_n},
-          {"reflex_trials", k.reflex_trials}};
+          {"reflex_trials", k.reflex_trials},
+          {"grip_needed_n", k.grip_needed_n},
+          {"strength_limited_trials", k.strength_limited_trials}};
   // the strip (absent when none was drawn, as in files written before it existed)
   if (!k.strip.empty()) j["strip"] = k.strip;
   if (!k.strip_frames.empty()) {
@@ -1043,6 +1045,10 @@ std::vector<GraspResult> ParseGraspsJson(const std::string& json_text,
         s.collision_shape = r.String(sh["collision_shape"], w + "collision_shape");
       if (sh.contains("squeeze_n")) s.squeeze_n = r.Number(sh["squeeze_n"], w + "squeeze_n");
       if (sh.contains("reflex_trials")) s.reflex_trials = count("reflex_trials");
+      if (sh.contains("grip_needed_n"))
+        s.grip_needed_n = r.Number(sh["grip_needed_n"], w + "grip_needed_n");
+      if (sh.contains("strength_limited_trials"))
+        s.strength_limited_trials = count("strength_limited_trials");
       if (sh.contains("strip")) s.strip = r.String(sh["strip"], w + "strip");
       if (sh.contains("strip_frames")) s.strip_frames = ReadShakeMoments(r, sh["strip_frames"], w);
       g.shake = s;

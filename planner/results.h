@@ -60,6 +60,11 @@ struct ShakeOutcome {
   /// Trials in which the part slipped enough to set off the grip reflex (exact and links modes:
   /// ShakeParams::grip_reflex), which raised the squeeze to what the caps allow.
   int reflex_trials = 0;
+  /// Exact and links modes: the largest squeeze (N) a trial's load needs by the grip rule (the
+  /// least that holds it with the safety margin), before the fingers' strength caps it; and the
+  /// trials whose squeeze the strength held below that (a failure's verdict then says so).
+  double grip_needed_n = 0;
+  int strength_limited_trials = 0;
   double worst_time_s = 0;         ///< timeline time of the largest slip (for pictures)
   /// The three moments of the strip picture (ShakeParams::record_strip; README "Shake test"):
   /// held: the start, the largest slip, the end of the test; failed: the start of the failing

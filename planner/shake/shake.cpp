@@ -434,6 +434,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
       *offset = std::max(*offset, std::abs(w.SurfaceDistance(rig.part, c)));
   }
   ph.squeeze_n = rig.squeeze_n;
+  ph.grip_needed_n = rig.grip_needed_n;
   // the moving body: the palm (exact mode; the part stays) or the part (hull mode)
   const int mover = exact ? rig.palm : rig.part;
   const Isometry3d X_WM0 = w.BodyPose(mover);
@@ -619,6 +620,11 @@ double PhaseScore(const ShakePhase& ph, const ShakeParams& p) {
   return LimitRatio(ph.slip_m, ph.slip_angle_rad, p);
 }
 
+// Whether the fingers' strength held the trial's squeeze below what its load needs.
+bool StrengthLimited(const ShakePhase& ph) {
+  return ph.grip_needed_n > ph.squeeze_n * (1 + 1e-9);
+}
+
 // The outcome and its one-line verdict from the phases.
 ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams& p) {
   ShakeOutcome o;
@@ -656,6 +662,10 @@ ShakeOutcome Summarise(const std::vector<ShakePhase>& phases, const ShakeParams&
     o.verdict = "slipped " + std::string(oscillate ? "during the oscillation" : "under gravity") +
                 " along " + PalmAxis(o.slip_direction_H) + at;
   }
+  // why it may have lost: the grip its load needed was beyond the fingers' strength
+  if (StrengthLimited(*failed))
+    o.verdict += "; the load needs a " + Fixed(failed->grip_needed_n, 1) +
+                 " N squeeze, the fingers' strength gives " + Fixed(failed->squeeze_n, 1) + " N";
   return o;
 }
 
@@ -706,6 +716,8 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   for (const ShakePhase& ph : report.phases) {
     report.outcome.squeeze_n = std::max(report.outcome.squeeze_n, ph.squeeze_n);
     report.outcome.reflex_trials += ph.reflex_at_s ? 1 : 0;
+    report.outcome.grip_needed_n = std::max(report.outcome.grip_needed_n, ph.grip_needed_n);
+    report.outcome.strength_limited_trials += StrengthLimited(ph) ? 1 : 0;
   }
   report.outcome.collision_shape =
       params.mode == ShakeMode::kConvexHull ? "convex hull" : "exact mesh";

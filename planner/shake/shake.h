@@ -205,6 +205,10 @@ struct ShakePhase {
   double worst_s = 0;                      ///< timeline time of the largest slip
   int contacts_touching_at_end = 0;        ///< contact links touching the part at its end
   double squeeze_n = 0;                    ///< the squeeze the hand aimed for in this trial (N)
+  /// exact and links modes: the squeeze the trial's load needs by the grip rule (N, before the
+  /// caps): above squeeze_n when the fingers' strength (70% of the binding joint's cap) limits
+  /// the grip below what the load needs; 0 in the hull mode
+  double grip_needed_n = 0;
   std::optional<double> reflex_at_s;       ///< timeline time of the slip that set off the grip
                                            ///< reflex (links mode), if one did
 };

@@ -241,6 +241,7 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // squeeze forces of the contact links of every hand (N, W), balanced together
   const double normal_sum = NormalSum(grasp);
   rig.squeeze_n = GripForce(grasp, part, p, fields_W, LoadShares(ContactLinks(grasp), part));
+  rig.grip_needed_n = rig.squeeze_n;
   // the torque of hand h's squeeze about the joint of its link l at rig.squeeze_n (J^T f over
   // the contacts distal to it)
   const auto squeeze_torque = [&](const PreparedHand& h, int l) {
@@ -418,6 +419,7 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
         fit_max = std::min(fit_max, kSqueezeCapShare * d.cap[k] / std::abs(d.squeeze[k]));
   const double fit = std::min(1.0, fit_max);
   rig.squeeze_n = squeeze * fit;
+  rig.grip_needed_n = squeeze;
   rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
 
   // the palms, with every link that is not a contact link's body, in the part's principal frame

@@ -76,6 +76,9 @@ struct Rig {
   /// body holding each link of each hand (-1: none), link_body[hand][link]
   std::vector<std::vector<int>> link_body;
   double squeeze_n = 0;          ///< total squeeze the hands aim for
+  /// exact and links modes: the squeeze the trial's load needs by the grip rule (GripForce),
+  /// before it is scaled down to the caps: above squeeze_n when the fingers' strength limits it
+  double grip_needed_n = 0;
   /// links mode: the factor on the squeeze at which the first link drive needs
   /// kSqueezeCapShare of its cap, >= 1: how far the grip reflex may raise it
   double reflex_scale = 1;

@@ -137,6 +137,8 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   fell.collision_shape = "exact mesh";
   fell.squeeze_n = 8.25;
   fell.reflex_trials = 3;
+  fell.grip_needed_n = 12.5;
+  fell.strength_limited_trials = 2;
   fell.worst_time_s = 1.31;
   fell.strip = "shake_01_id0.png";
   ShakeMoment fall;
@@ -184,6 +186,8 @@ TEST(GraspsJson, RoundTripsEveryFieldExactly) {
   EXPECT_EQ(f.collision_shape, "exact mesh");
   EXPECT_EQ(f.squeeze_n, 8.25);
   EXPECT_EQ(f.reflex_trials, 3);
+  EXPECT_EQ(f.grip_needed_n, 12.5);
+  EXPECT_EQ(f.strength_limited_trials, 2);
   EXPECT_EQ(f.worst_time_s, 1.31);
   // the strip's name and moments too; a grasp shaken without a strip has neither
   EXPECT_EQ(f.strip, "shake_01_id0.png");

@@ -23,6 +23,8 @@ inline void ExpectBitwiseSameOutcome(const ShakeOutcome& a, const ShakeOutcome& 
   EXPECT_EQ(a.collision_shape, b.collision_shape);
   EXPECT_EQ(a.squeeze_n, b.squeeze_n);
   EXPECT_EQ(a.reflex_trials, b.reflex_trials);
+  EXPECT_EQ(a.grip_needed_n, b.grip_needed_n);
+  EXPECT_EQ(a.strength_limited_trials, b.strength_limited_trials);
   EXPECT_EQ(a.worst_time_s, b.worst_time_s);
 }
 

@@ -58,6 +58,9 @@ TEST(ShakeTest, BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections) {
   EXPECT_LT(r.outcome.slip_angle_rad, 0.1);
   EXPECT_EQ(r.outcome.contacts_planned, 2);
   EXPECT_EQ(r.outcome.contacts_touching_at_end, 2);
+  // the fingers' strength gives each trial the squeeze its load needs
+  EXPECT_EQ(r.outcome.strength_limited_trials, 0);
+  for (const ShakePhase& ph : r.phases) EXPECT_DOUBLE_EQ(ph.grip_needed_n, ph.squeeze_n) << ph.name;
   EXPECT_EQ(r.outcome.collision_shape, "exact mesh");
   EXPECT_LT(r.outcome.max_contact_offset_m, 1e-9);  // the contacts lie on the box's faces
   EXPECT_NEAR(r.outcome.squeeze_n, 1.4 * 0.2 * (9.81 + 5) / 0.8, 1e-9);
@@ -88,6 +91,17 @@ TEST(ShakeTest, BoxFallsWhenFrictionCannotCarryItsWeight) {
   EXPECT_GT(t_gravity, 0);
   EXPECT_LT(t_gravity, std::sqrt(2 * p.slip_m / 4.8) + p.ramp_s);
   EXPECT_GE(r.outcome.slip_m, p.slip_m);
+  // and the verdict says why: the +y trial's load needs 1.4 m g / mu = 137 N of squeeze, the
+  // joints' strength gives 2 x 17.5 N
+  EXPECT_NEAR(r.phases[2].grip_needed_n, 1.4 * 0.5 * 9.81 / 0.05, 1.0);
+  EXPECT_NEAR(r.phases[2].squeeze_n, 35.0, 0.5);
+  EXPECT_GE(r.outcome.strength_limited_trials, 2);  // +y and -y at least
+  EXPECT_EQ(r.outcome.grip_needed_n, std::max_element(r.phases.begin(), r.phases.end(),
+                                                      [](const ShakePhase& a, const ShakePhase& b) {
+                                                        return a.grip_needed_n < b.grip_needed_n;
+                                                      })->grip_needed_n);
+  EXPECT_NE(r.outcome.verdict.find("the fingers' strength gives 35.0 N"), std::string::npos)
+      << r.outcome.verdict;
 }
 
 TEST(ShakeTest, EachTrialIsSqueezedAsHardAsItsLoadNeedsAtTheContacts) {
