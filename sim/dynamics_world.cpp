@@ -141,13 +141,13 @@ struct DynamicsWorld::Impl {
   }
 
   int Add(Body b, double mass, const Vector3d& inertia, const Isometry3d& X_WB, double friction,
-          double spinning_friction, int group, int mask) {
+          double spinning_friction, int group, int mask, double rolling_friction = 0) {
     if (!b.shape_view) b.shape_view = b.shape.get();
     btRigidBody::btRigidBodyConstructionInfo ci(mass, nullptr, b.shape_view, ToBt(inertia));
     ci.m_startWorldTransform = ToBt(X_WB);
     ci.m_restitution = 0;
     ci.m_friction = friction;
-    ci.m_rollingFriction = 0;
+    ci.m_rollingFriction = rolling_friction;
     ci.m_spinningFriction = spinning_friction;
     ci.m_linearDamping = 0;
     ci.m_angularDamping = 0;
@@ -209,10 +209,10 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     throw InputError(s.str());
   }
   if (!(std::isfinite(p.friction) && p.friction >= 0 && std::isfinite(p.spinning_friction) &&
-        p.spinning_friction >= 0)) {
+        p.spinning_friction >= 0 && std::isfinite(p.rolling_friction) && p.rolling_friction >= 0)) {
     std::ostringstream s;
-    s << "body friction and spinning friction should be numbers >= 0 (were " << p.friction << ", "
-      << p.spinning_friction << ")";
+    s << "body friction, spinning and rolling friction should be numbers >= 0 (were "
+      << p.friction << ", " << p.spinning_friction << ", " << p.rolling_friction << ")";
     throw InputError(s.str());
   }
   CheckPose(p.X_WB, "body pose X_WB");
@@ -233,14 +233,21 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
     b.shape = Compound(p.shapes, b.children);
   }
   return impl_->Add(std::move(b), p.mass, p.inertia_B, p.X_WB, p.friction, p.spinning_friction,
-                    p.group, p.mask);
+                    p.group, p.mask, p.rolling_friction);
 }
 
 int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
                                  const Isometry3d& X_WM, double friction, int group, int mask,
-                                 double spinning_friction) {
+                                 double spinning_friction, double rolling_friction) {
   if (!mesh) throw InputError("static mesh should not be null (was null)");
   CheckPose(X_WM, "static mesh pose X_WM");
+  for (const double f : {friction, spinning_friction, rolling_friction})
+    if (!(std::isfinite(f) && f >= 0)) {
+      std::ostringstream s;
+      s << "static mesh friction, spinning and rolling friction should be numbers >= 0 (were "
+        << friction << ", " << spinning_friction << ", " << rolling_friction << ")";
+      throw InputError(s.str());
+    }
   Impl::Body b;
   // the mesh's BVH in metres, shared read-only by every world (Bullet's API takes a mutable
   // shape but only reads a static mesh shape); it has no margin: the surface is the triangles
@@ -248,7 +255,7 @@ int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
   b.mesh = std::move(mesh);
   b.X_WM = X_WM;
   return impl_->Add(std::move(b), 0, Vector3d::Zero(), X_WM, friction, spinning_friction, group,
-                    mask);
+                    mask, rolling_friction);
 }
 
 int DynamicsWorld::AddJoint(const JointParams& p) {

@@ -68,6 +68,10 @@ struct BodyParams {
   /// Torsional friction about the contact normal (a soft contact's patch): a contact resists
   /// turning about its normal with up to (the product of both bodies' values) x its normal force.
   double spinning_friction = 0;
+  /// Rolling resistance (a soft contact's patch): a contact resists turning about an axis in
+  /// its plane with up to (this x the other body's friction + the other's value x this body's
+  /// friction, Bullet's combination; a length, m) x its normal force. Rigid bodies only.
+  double rolling_friction = 0;
   int group = 1;        ///< collision group bits
   int mask = -1;        ///< groups this body collides with (both sides must agree)
 };
@@ -139,10 +143,12 @@ class DynamicsWorld {
   /// InputError on a negative or non-finite mass, a dynamic body with a non-positive moment, a
   /// non-rigid pose, no shape at all, or a hull of fewer than 4 points.
   int AddBody(const BodyParams& body);
-  /// Adds a static exact triangle mesh at X_WM (the mesh's BVH is shared, not copied). Throws
-  /// InputError on a null mesh or a bad pose.
+  /// Adds a static exact triangle mesh at X_WM (the mesh's BVH is shared, not copied), its
+  /// friction, spinning and rolling friction as BodyParams'. Throws InputError on a null mesh, a
+  /// bad pose or a friction value that is not a number >= 0.
   int AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh, const Eigen::Isometry3d& X_WM,
-                    double friction, int group = 1, int mask = -1, double spinning_friction = 0);
+                    double friction, int group = 1, int mask = -1, double spinning_friction = 0,
+                    double rolling_friction = 0);
   /// Adds a joint; returns its index. Throws InputError on a bad body index or pose.
   int AddJoint(const JointParams& joint);
   /// Adds an articulation; returns the body index of its base; link i is body base + 1 + i.

@@ -159,7 +159,11 @@ struct ShakeParams {
   double bone_mass_fraction = 0.05;
   /// Radius (m) of the skin's contact patch (fingers are soft): a contact resists turning about
   /// its normal with up to 2/3 mu a N (uniform pressure on a disc of radius a), so that two
-  /// opposing fingertips hold a part about the line between them. 0: point contacts.
+  /// opposing fingertips hold a part about the line between them. Links mode: it also resists
+  /// rolling (turning about an axis in its plane) with up to a/4 N: the moment of a patch on a
+  /// bed of springs whose pressure, tilted, just reaches zero at its edge (p ~ 1 + x/a over the
+  /// disc); without it a rigid fingertip on a part's edge (a cylinder's rim) rolls over it under
+  /// any moment. 0: point contacts.
   double contact_patch_radius_m = 0.005;
   /// > 0: record the part's motion relative to the palm about every this many seconds of the
   /// timeline (ShakeReport::trajectory, for replaying the test); 0: record nothing.

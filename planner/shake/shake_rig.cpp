@@ -370,9 +370,10 @@ double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int 
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
                   const ShakeParams& p, const std::vector<Vector3d>& fields_W) {
   Rig rig;
-  // the part's side of the soft contact (SetHandSurface)
+  // the part's side of the soft contact (SetHandSurface), and the patch's resistance to rolling
+  // (ShakeParams::contact_patch_radius_m: a/4 with the hand's friction 1, Bullet's combination)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
-                                 kHandGroup, 0.0);
+                                 kHandGroup, 0.0, p.contact_patch_radius_m / 4);
   // the contact links' drive frames (x: the push direction), caps and masses
   struct LinkDrive {
     int hand = 0, link = 0;

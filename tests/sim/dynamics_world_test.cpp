@@ -66,6 +66,49 @@ TEST(DynamicsWorld, DropsACapsuleOntoAStaticMeshWhereItRestsOnTheSurface) {
   EXPECT_EQ(pairs[0], std::make_pair(table, capsule));
 }
 
+// The capsule resting on the box's top (its weight N = m g on the contact) after 0.25 s of a
+// torque about its own axis (x, in the contact plane), the table's rolling friction `rolling`
+// (the capsule's friction 1, so the contact's rolling resistance is `rolling` x N): its spin
+// about x (rad/s).
+double SpinUnderTorque(double rolling, double torque_nm) {
+  DynamicsWorld w({1.0 / 240, 20});
+  w.AddStaticMesh(CollisionMesh::Build(Box(0.1, 0.05)), Isometry3d::Identity(), 1, 1, 2, 0,
+                  rolling);
+  BodyParams cb = Capsule(0.06);  // resting: its axis a radius above the top z = 0.05
+  cb.group = 2;
+  cb.mask = 1;
+  const int capsule = w.AddBody(cb);
+  w.SetBodyAcceleration(capsule, Vector3d(0, 0, -9.81));
+  for (int s = 0; s < 60; ++s) w.Step();  // settle
+  w.SetBodyTorque(capsule, Vector3d(torque_nm, 0, 0));
+  const Isometry3d before = w.BodyPose(capsule);
+  for (int s = 0; s < 60; ++s) w.Step();
+  const Isometry3d after = w.BodyPose(capsule);
+  return Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle() / 0.25;
+}
+
+TEST(DynamicsWorld, RollingFrictionHoldsATorqueBelowItsLimitAndYieldsAbove) {
+  // limit L = 5 mm x m g = 0.0049 N m. A torque tau rolls the capsule (without slip: friction 1)
+  // about its contact line, I_c = 1e-4 + m r^2 = 1.1e-4 kg m^2, by (tau - L) t^2 / (2 I_c) in t:
+  // its mean spin over t = 0.25 s is (tau - L) t / (2 I_c)
+  const double limit = 0.005 * 0.1 * 9.81, i_c = 1.1e-4, t = 0.25;
+  const auto rolling_spin = [&](double net_torque) { return net_torque * t / (2 * i_c); };
+  // without rolling friction half the limit rolls it freely
+  EXPECT_NEAR(SpinUnderTorque(0, 0.5 * limit), rolling_spin(0.5 * limit), 0.1 * rolling_spin(0.5 * limit));
+  // with it, held: a creep under 1/20 of that (the iterative solver's, 0.10 rad/s measured)
+  EXPECT_LT(SpinUnderTorque(0.005, 0.5 * limit), rolling_spin(0.5 * limit) / 20);
+  // and twice the limit rolls it by the torque above the limit
+  EXPECT_NEAR(SpinUnderTorque(0.005, 2 * limit), rolling_spin(limit), 0.15 * rolling_spin(limit));
+}
+
+TEST(DynamicsWorld, RejectsANegativeOrNonFiniteFrictionOfAStaticMesh) {
+  DynamicsWorld w({1.0 / 240, 20});
+  const auto box = CollisionMesh::Build(Box(0.1, 0.05));
+  EXPECT_THROW(w.AddStaticMesh(box, Isometry3d::Identity(), -1), InputError);
+  EXPECT_THROW(w.AddStaticMesh(box, Isometry3d::Identity(), 1, 1, -1, std::nan("")), InputError);
+  EXPECT_THROW(w.AddStaticMesh(box, Isometry3d::Identity(), 1, 1, -1, 0, -0.001), InputError);
+}
+
 TEST(DynamicsWorld, DriveTurnsTheChildToItsTargetAboutTheJointAxis) {
   DynamicsWorld w({1.0 / 240, 20});
   BodyParams b = Capsule(0.0);

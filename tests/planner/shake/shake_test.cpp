@@ -140,12 +140,16 @@ TEST(ShakeLinks, DrivesThatFollowTheLoadHoldThePartStillerThanTheirStiffnessAlon
 }
 
 TEST(ShakeTest, GripReflexTightensTheSqueezeAfterASlip) {
-  // a grip without a safety margin (grip_safety 1: at the slip force), its load held by the
-  // drives' stiffness (follow_load off), lets the box creep under gravity across the pads; the
-  // reflex (links mode) raises the squeeze to 70% of the caps 70 ms after the slip, over 0.1 s,
-  // and the creep beyond the slip that set it off is cut
+  // a grip below the slip force (grip_safety 0.9: friction carries 90% of the weight), its load
+  // held by the drives' stiffness (follow_load off), lets the box slide under gravity across the
+  // pads at about 0.1 g; the reflex (links mode), quickened here to 20 ms and a 20 ms rise,
+  // raises the squeeze to 70% of the caps and the slide beyond the slip that set it off is cut,
+  // where without it the box falls. (At grip_safety 1, at the slip force, the box now stays:
+  // its creep there was the pads rolling, which the patch's rolling resistance stops.)
   ShakeParams p = LinksParams(0.3);
-  p.grip_safety = 1.0;
+  p.grip_safety = 0.9;
+  p.reflex_latency_s = 0.02;
+  p.reflex_rise_s = 0.02;
   p.follow_load = false;
   p.duration_s = 1.0;
   p.oscillation_s = 0;
