@@ -302,8 +302,9 @@ int Agreement(int argc, char** argv) {
       if (!iters.empty()) p.solver_iterations = std::stoi(iters);
       // --torque_scale=X: every joint's torque cap times X; --grip_force=N: the squeeze at
       // least N (then scaled to 70% of the caps like any squeeze): what holds when the hand
-      // grips harder; --reflex=0, --follow_load=0: without the grip reflex, without the link
-      // drives following the load (ShakeParams)
+      // grips harder; --reflex=0, --follow_load=0, --rolling=0: without the grip reflex,
+      // without the link drives following the load, without the patch's rolling resistance
+      // (ShakeParams)
       const double torque_scale = NumberFlag<double>(argc, argv, "torque_scale", 1, 1e-3);
       p.mcp_torque_nm *= torque_scale;
       p.pip_torque_nm *= torque_scale;
@@ -312,6 +313,7 @@ int Agreement(int argc, char** argv) {
       p.min_grip_force_n = std::max(p.min_grip_force_n, NumberFlag<double>(argc, argv, "grip_force", 0, 0));
       p.grip_reflex = IntFlag(argc, argv, "reflex", 1, 0) != 0;
       p.follow_load = IntFlag(argc, argv, "follow_load", 1, 0) != 0;
+      p.patch_rolling = IntFlag(argc, argv, "rolling", 1, 0) != 0;
       // --reference=1: the implementation before the speed-up (Bullet's own collision
       // algorithms, every phase run to its end)
       if (Flag(argc, argv, "reference", "0") == "1") {

@@ -165,6 +165,9 @@ struct ShakeParams {
   /// disc); without it a rigid fingertip on a part's edge (a cylinder's rim) rolls over it under
   /// any moment. 0: point contacts.
   double contact_patch_radius_m = 0.005;
+  /// Links mode: whether the patch resists rolling (above); false: it resists spinning only, as
+  /// before session 14 (for comparisons: shake_bench --agreement --rolling=0).
+  bool patch_rolling = true;
   /// > 0: record the part's motion relative to the palm about every this many seconds of the
   /// timeline (ShakeReport::trajectory, for replaying the test); 0: record nothing.
   double record_period_s = 0;

@@ -373,7 +373,7 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // the part's side of the soft contact (SetHandSurface), and the patch's resistance to rolling
   // (ShakeParams::contact_patch_radius_m: a/4 with the hand's friction 1, Bullet's combination)
   rig.part = world.AddStaticMesh(part.mesh_W, Isometry3d::Identity(), p.mu, kPartGroup,
-                                 kHandGroup, 0.0, p.contact_patch_radius_m / 4);
+                                 kHandGroup, 0.0, p.patch_rolling ? p.contact_patch_radius_m / 4 : 0.0);
   // the contact links' drive frames (x: the push direction), caps and masses
   struct LinkDrive {
     int hand = 0, link = 0;
