@@ -87,9 +87,11 @@ Core ReadCore(const btCollisionShape& shape) {
   return c;
 }
 
-// Bullet's triangle callback, skipping the triangles farther from the core than `cutoff` (set
-// for each pass by Begin). The tests run in the mesh's frame M (the core is placed there once
-// per pass), cheapest first; a rectangle's exact test runs in its own frame S.
+// Bullet's triangle callback, made the contact generator of a primitive's core against a mesh:
+// it keeps the triangles near the core (Fill), skips those farther than `cutoff` (set for each
+// pass by Begin) and makes the contacts of the rest from their exact closest points
+// (ProcessCache). The tests run in the mesh's frame M (the core is placed there once per pass),
+// cheapest first; a rectangle's exact test runs in its own frame S.
 class CullingTriangleCallback : public btConvexTriangleCallback {
  public:
   using btConvexTriangleCallback::btConvexTriangleCallback;
@@ -250,11 +252,10 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
 
   // When the core lies parallel to triangle (a, b, c) over its face (a finger's segment or a
   // pad's rectangle flat on it), its closest points form a set, not a point: `cp` (the kernel's
-  // pick, at an end of the set) becomes the set's centre, as GJK's iteration converges to. One
-  // point at an end of a flat contact instead tilts the solution: Bullet's solver puts the
-  // squeeze at a pad's one end point, and a box held between two pads pivots about them
-  // (ShakeTest.BoxSqueezedWithAmpleFrictionHoldsInAllSixDirections). Parallel: the core's
-  // vertices within kParallel_m of one plane distance.
+  // pick, at an end of the set) becomes the set's centre, as GJK's iteration converges to, and
+  // the set's size (its length or area: m or m^2, at least 1e-15) is returned as the weight of
+  // this part of a flat contact (ProcessCache merges the parts of one plane); 0: not parallel,
+  // `cp` unchanged. Parallel: the core's vertices within kParallel_m of one plane distance.
   double CentreOnParallelFace(const Vector3d& a, const Vector3d& b, const Vector3d& c,
                               ClosestPoints& cp) {
     const Vector3d n = (b - a).cross(c - a);
@@ -439,7 +440,9 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
   bool contacts_made_ = false;
 };
 
-// btConvexConcaveCollisionAlgorithm::processCollision (Bullet 3.24) with the culling callback.
+// btConvexConcaveCollisionAlgorithm::processCollision (Bullet 3.24) with the callback above: the
+// cache of nearby triangles refilled when the core has moved 1 mm, the contacts made again when
+// it has moved 10 um (else only refreshed).
 class PrimitiveMeshAlgorithm : public btActivatingCollisionAlgorithm {
  public:
   PrimitiveMeshAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
