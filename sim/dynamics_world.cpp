@@ -48,6 +48,17 @@ void CheckDrive(const JointAxis::Drive& d) {
   }
 }
 
+// Throws InputError unless the friction, spinning and rolling friction of `what` are numbers >= 0.
+void CheckFrictions(const char* what, double friction, double spinning, double rolling) {
+  for (const double f : {friction, spinning, rolling}) {
+    if (std::isfinite(f) && f >= 0) continue;
+    std::ostringstream s;
+    s << what << " friction, spinning and rolling friction should be numbers >= 0 (were "
+      << friction << ", " << spinning << ", " << rolling << ")";
+    throw InputError(s.str());
+  }
+}
+
 // The compound of a body's primitives (children owned by `children`).
 std::unique_ptr<btCompoundShape> Compound(const std::vector<BodyShape>& shapes,
                                           std::vector<std::unique_ptr<btCollisionShape>>& children) {
@@ -208,13 +219,7 @@ int DynamicsWorld::AddBody(const BodyParams& p) {
       << p.inertia_B.transpose() << ")";
     throw InputError(s.str());
   }
-  if (!(std::isfinite(p.friction) && p.friction >= 0 && std::isfinite(p.spinning_friction) &&
-        p.spinning_friction >= 0 && std::isfinite(p.rolling_friction) && p.rolling_friction >= 0)) {
-    std::ostringstream s;
-    s << "body friction, spinning and rolling friction should be numbers >= 0 (were "
-      << p.friction << ", " << p.spinning_friction << ", " << p.rolling_friction << ")";
-    throw InputError(s.str());
-  }
+  CheckFrictions("body", p.friction, p.spinning_friction, p.rolling_friction);
   CheckPose(p.X_WB, "body pose X_WB");
   Impl::Body b;
   if (p.hull) {
@@ -241,13 +246,7 @@ int DynamicsWorld::AddStaticMesh(std::shared_ptr<const CollisionMesh> mesh,
                                  double spinning_friction, double rolling_friction) {
   if (!mesh) throw InputError("static mesh should not be null (was null)");
   CheckPose(X_WM, "static mesh pose X_WM");
-  for (const double f : {friction, spinning_friction, rolling_friction})
-    if (!(std::isfinite(f) && f >= 0)) {
-      std::ostringstream s;
-      s << "static mesh friction, spinning and rolling friction should be numbers >= 0 (were "
-        << friction << ", " << spinning_friction << ", " << rolling_friction << ")";
-      throw InputError(s.str());
-    }
+  CheckFrictions("static mesh", friction, spinning_friction, rolling_friction);
   Impl::Body b;
   // the mesh's BVH in metres, shared read-only by every world (Bullet's API takes a mutable
   // shape but only reads a static mesh shape); it has no margin: the surface is the triangles
@@ -320,9 +319,7 @@ int DynamicsWorld::AddArticulation(const ArticulationParams& a) {
       << base.inertia_B.transpose() << ")";
     throw InputError(s.str());
   }
-  if (!(std::isfinite(base.friction) && base.friction >= 0 &&
-        std::isfinite(base.spinning_friction) && base.spinning_friction >= 0))
-    throw InputError("articulation friction and spinning friction should be numbers >= 0");
+  CheckFrictions("articulation", base.friction, base.spinning_friction, base.rolling_friction);
   CheckPose(base.X_WB, "articulation base pose X_WB");
   const int n = static_cast<int>(a.links.size());
   for (int i = 0; i < n; ++i) {

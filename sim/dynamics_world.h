@@ -66,11 +66,13 @@ struct BodyParams {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double friction = 1;  ///< Coulomb coefficient; a contact's is the product of both bodies'
   /// Torsional friction about the contact normal (a soft contact's patch): a contact resists
-  /// turning about its normal with up to (the product of both bodies' values) x its normal force.
+  /// turning about its normal with up to (this x the other body's friction + the other's value x
+  /// this body's friction, Bullet's combination; a length, m) x its normal force.
   double spinning_friction = 0;
   /// Rolling resistance (a soft contact's patch): a contact resists turning about an axis in
   /// its plane with up to (this x the other body's friction + the other's value x this body's
-  /// friction, Bullet's combination; a length, m) x its normal force. Rigid bodies only.
+  /// friction, Bullet's combination; a length, m) x its normal force. Rigid bodies only (an
+  /// articulation's links do not roll-resist; its base's value must still be >= 0).
   double rolling_friction = 0;
   int group = 1;        ///< collision group bits
   int mask = -1;        ///< groups this body collides with (both sides must agree)

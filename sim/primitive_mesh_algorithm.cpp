@@ -102,17 +102,17 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
     core_ = ReadCore(*convex.getCollisionShape());
     if (core_.kind == Core::kNone) return;
     X_SM_ = ToEigen(convex.getWorldTransform().inverse() * mesh.getWorldTransform());
-    const Eigen::Isometry3d X_MS = X_SM_.inverse(Eigen::Isometry);
+    X_MS_ = X_SM_.inverse(Eigen::Isometry);
     if (core_.kind == Core::kSegment) {
-      vertices_M_[0] = X_MS * core_.p0_S;
-      vertices_M_[1] = X_MS * core_.p1_S;
+      vertices_M_[0] = X_MS_ * core_.p0_S;
+      vertices_M_[1] = X_MS_ * core_.p1_S;
       num_vertices_ = 2;
     } else {
       const double hx = core_.half_x, hy = core_.half_y;
-      vertices_M_[0] = X_MS * Vector3d(-hx, -hy, 0);
-      vertices_M_[1] = X_MS * Vector3d(hx, -hy, 0);
-      vertices_M_[2] = X_MS * Vector3d(hx, hy, 0);
-      vertices_M_[3] = X_MS * Vector3d(-hx, hy, 0);
+      vertices_M_[0] = X_MS_ * Vector3d(-hx, -hy, 0);
+      vertices_M_[1] = X_MS_ * Vector3d(hx, -hy, 0);
+      vertices_M_[2] = X_MS_ * Vector3d(hx, hy, 0);
+      vertices_M_[3] = X_MS_ * Vector3d(-hx, hy, 0);
       num_vertices_ = 4;
     }
     cutoff_ = core_.radius + mesh_margin + m_manifoldPtr->getContactBreakingThreshold() +
@@ -235,7 +235,7 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
 
   void processTriangle(btVector3* triangle, int part, int index) override {
     if (filling_) {
-      if (!Culled(ToEigen(triangle[0]), ToEigen(triangle[1]), ToEigen(triangle[2]),
+      if (Closest(ToEigen(triangle[0]), ToEigen(triangle[1]), ToEigen(triangle[2]),
                   cutoff_ + kCacheReach_m))
         cache_.push_back({{triangle[0], triangle[1], triangle[2]}, part, index});
       return;
@@ -309,11 +309,11 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
         }
         poly.swap(next);
       }
+      if (poly.empty()) return 0;
       // the area centroid (a fan from the first vertex); a sliver's vertex mean
       Vector3d sum = Vector3d::Zero(), mean = Vector3d::Zero();
       double area = 0;
-      for (size_t i = 0; i < poly.size(); ++i) mean += poly[i];
-      if (poly.empty()) return 0;
+      for (const Vector3d& v : poly) mean += v;
       mean /= static_cast<double>(poly.size());
       for (size_t i = 1; i + 1 < poly.size(); ++i) {
         const double w = u.dot((poly[i] - poly[0]).cross(poly[i + 1] - poly[0]));
@@ -330,8 +330,9 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
   }
 
   // The exact closest points (frame M; p on the core, q on the triangle) of the core and
-  // triangle (a, b, c) (frame M), or none when it lies farther than `cutoff` (the cheap
-  // rejections of Culled first).
+  // triangle (a, b, c) (frame M), or none when it lies farther than `cutoff`; cheap rejections
+  // first. The centroid g bounds the triangle's distance from the core both ways: the triangle
+  // holds g (distance <= |g - core|) and lies within rho of it (distance >= |g - core| - rho).
   std::optional<ClosestPoints> Closest(const Vector3d& a, const Vector3d& b, const Vector3d& c,
                                        double cutoff) const {
     const Vector3d g = (a + b + c) / 3;
@@ -347,38 +348,16 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
       cp = SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c);
     } else {
       const Vector3d a_S = X_SM_ * a, b_S = X_SM_ * b, c_S = X_SM_ * c;
+      // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
       if ((a_S.z() > cutoff && b_S.z() > cutoff && c_S.z() > cutoff) ||
           (a_S.z() < -cutoff && b_S.z() < -cutoff && c_S.z() < -cutoff))
         return std::nullopt;
       cp = RectangleTriangleClosest(core_.half_x, core_.half_y, a_S, b_S, c_S);
-      const Eigen::Isometry3d X_MS = X_SM_.inverse(Eigen::Isometry);
-      cp.p = X_MS * cp.p;
-      cp.q = X_MS * cp.q;
+      cp.p = X_MS_ * cp.p;
+      cp.q = X_MS_ * cp.q;
     }
     if (cp.distance > cutoff) return std::nullopt;
     return cp;
-  }
-
-  // Whether triangle (a, b, c) (frame M) lies farther than `cutoff` from the core.
-  bool Culled(const Vector3d& a, const Vector3d& b, const Vector3d& c, double cutoff) const {
-    // the centroid g bounds the triangle's distance from the core both ways: the triangle holds
-    // g (distance <= |g - core|) and lies within rho of it (distance >= |g - core| - rho), so
-    // only a triangle between the two bounds needs more
-    const Vector3d g = (a + b + c) / 3;
-    const double g_core = CoreDistance(g);
-    if (g_core <= cutoff) return false;
-    const double rho2 =
-        std::max({(a - g).squaredNorm(), (b - g).squaredNorm(), (c - g).squaredNorm()});
-    if ((g_core - cutoff) * (g_core - cutoff) > rho2) return true;
-    if (FarFromPlane(a, b, c, cutoff)) return true;
-    if (core_.kind == Core::kSegment)
-      return SegmentTriangleClosest(vertices_M_[0], vertices_M_[1], a, b, c).distance > cutoff;
-    const Vector3d a_S = X_SM_ * a, b_S = X_SM_ * b, c_S = X_SM_ * c;
-    // the whole triangle beyond the slab |z| <= cutoff: cheaper than the exact distance
-    if ((a_S.z() > cutoff && b_S.z() > cutoff && c_S.z() > cutoff) ||
-        (a_S.z() < -cutoff && b_S.z() < -cutoff && c_S.z() < -cutoff))
-      return true;
-    return RectangleTriangleClosest(core_.half_x, core_.half_y, a_S, b_S, c_S).distance > cutoff;
   }
 
   // Distance (m) of point x_M from the core.
@@ -406,7 +385,7 @@ class CullingTriangleCallback : public btConvexTriangleCallback {
   }
 
   Core core_;
-  Eigen::Isometry3d X_SM_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_SM_ = Eigen::Isometry3d::Identity(), X_MS_ = Eigen::Isometry3d::Identity();
   Vector3d vertices_M_[4];  // the core's segment ends or rectangle corners, frame M
   int num_vertices_ = 0;
   double cutoff_ = 0;
