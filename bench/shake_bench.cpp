@@ -252,6 +252,7 @@ int Agreement(int argc, char** argv) {
   const std::string csv_path = Flag(argc, argv, "csv", "");
   const std::string strips_dir = Flag(argc, argv, "strips", "");
   const int strips_per = IntFlag(argc, argv, "strips_per", 2, 0);
+  const bool phases = IntFlag(argc, argv, "phases", 0, 0) != 0;
   std::optional<graspsim::sim::Renderer> renderer;
   if (!strips_dir.empty()) {
     std::filesystem::create_directories(strips_dir);  // throws, naming the folder, when it cannot
@@ -280,7 +281,9 @@ int Agreement(int argc, char** argv) {
       std::fprintf(stderr, "  rejected %d: %s\n", count, reason.c_str());
     std::vector<GraspResult> chosen;
     int fc = 0, non = 0;
+    const int only_id = IntFlag(argc, argv, "id", -1, -1);
     for (const GraspResult& g : plan.grasps) {
+      if (only_id >= 0 && g.id != only_id) continue;
       if (g.usable() && fc < top) {
         chosen.push_back(g);
         ++fc;
@@ -314,6 +317,9 @@ int Agreement(int argc, char** argv) {
       p.grip_reflex = IntFlag(argc, argv, "reflex", 1, 0) != 0;
       p.follow_load = IntFlag(argc, argv, "follow_load", 1, 0) != 0;
       p.patch_rolling = IntFlag(argc, argv, "rolling", 1, 0) != 0;
+      p.task_grip = IntFlag(argc, argv, "task_grip", 1, 0) != 0;
+      p.least_force_grip = IntFlag(argc, argv, "least_force", 1, 0) != 0;
+      p.standing_grip = NumberFlag<double>(argc, argv, "standing", p.standing_grip, 0);
       // --reference=1: the implementation before the speed-up (Bullet's own collision
       // algorithms, every phase run to its end)
       if (Flag(argc, argv, "reference", "0") == "1") {
@@ -337,6 +343,13 @@ int Agreement(int argc, char** argv) {
                        mode.c_str(), chosen[i].id, chosen[i].epsilon, chosen[i].force_closure ? 1 : 0,
                        chosen[i].contacts.size(), o.passed ? 1 : 0, 1e3 * o.max_contact_offset_m,
                        o.grip_needed_n, o.strength_limited_trials, o.verdict.c_str());
+        if (phases)
+          for (const graspsim::planner::ShakePhase& ph : reports[i].phases)
+            std::fprintf(stderr, "  id %d %-9s squeeze %7.2f N (needs %7.2f)  slip %5.2f mm %5.2f deg%s%s\n",
+                         chosen[i].id, ph.name.c_str(), ph.squeeze_n, ph.grip_needed_n, 1e3 * ph.slip_m,
+                         ph.slip_angle_rad * 180 / 3.141592653589793,
+                         ph.reflex_at_s ? ("  reflex at " + std::to_string(*ph.reflex_at_s)).c_str() : "",
+                         ph.fell_at_s ? ("  fell at " + std::to_string(*ph.fell_at_s)).c_str() : "");
         int& strips = chosen[i].force_closure ? fc_strips : non_strips;
         if (renderer && chosen[i].force_closure != o.passed && strips < strips_per) {
           ++strips;

@@ -55,8 +55,9 @@ struct ShakeOutcome {
   /// exact mesh: ~0; the convex hull: how far inside it the contact lies).
   double max_contact_offset_m = 0;
   std::string collision_shape;     ///< "exact mesh" or "convex hull"
-  double squeeze_n = 0;            ///< total squeeze force the fingers aimed for (N; the largest
-                                   ///< of the trials')
+  /// Total normal force the fingers aimed for (N; the largest of the trials'; links mode with
+  /// the least-force grip: the standing squeeze plus the load grip at its peak).
+  double squeeze_n = 0;
   /// Trials in which the part slipped enough to set off the grip reflex (exact and links modes:
   /// ShakeParams::grip_reflex), which raised the squeeze to what the caps allow.
   int reflex_trials = 0;

@@ -392,3 +392,111 @@ WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merg
 }
 
 }  // namespace graspsim::planner
+
+namespace graspsim::planner {
+
+WrenchGauge::WrenchGauge(const std::vector<Wrench>& wrenches) : points_(wrenches) {
+  if (wrenches.size() < kDim + 1) {
+    error_ = "fewer than 7 wrenches";
+    return;
+  }
+  std::vector<double> coords = Coordinates(wrenches);
+  QhullSession session;
+  if (session.Run("Qt", static_cast<int>(wrenches.size()), coords.data()) != 0) {
+    error_ = session.ErrorText();
+    return;
+  }
+  qhT* qh = session.qh();
+  facetT* facet;
+  FORALLfacets {
+    if (facet->visible) continue;
+    std::array<int, kDim> v{};
+    int count = 0;
+    vertexT* vertex;
+    vertexT** vertexp;
+    FOREACHvertex_(facet->vertices) {
+      if (count < kDim) v[count] = qh_pointid(qh, vertex->point);
+      ++count;
+    }
+    if (count != kDim) continue;  // (Qt makes every facet a simplex)
+    normals_.push_back(Eigen::Map<const Wrench>(facet->normal));
+    offsets_.push_back(facet->offset);
+    vertices_.push_back(v);
+  }
+  if (offsets_.empty()) {
+    error_ = "the wrench hull has no simplicial facets";
+    return;
+  }
+  ok_ = true;
+}
+
+int WrenchGauge::ExitFacet(const Wrench& w, double* gauge) const {
+  // the ray s w (s >= 0) inside the hull: s_in <= s <= s_out, over the facets it enters and
+  // leaves by (a facet the origin lies beyond and w points further out of: it never enters)
+  if (w.isZero()) return *gauge = 0, -1;
+  int best = -1;
+  double s_in = 0, s_out = std::numeric_limits<double>::infinity();
+  for (std::size_t f = 0; f < offsets_.size(); ++f) {
+    const double towards = normals_[f].dot(w), inside = -offsets_[f];
+    if (towards > 0) {
+      if (inside <= 0) return *gauge = -1, -1;
+      if (inside < s_out * towards) s_out = inside / towards, best = static_cast<int>(f);
+    } else if (inside < 0) {
+      if (towards == 0) return *gauge = -1, -1;
+      s_in = std::max(s_in, inside / towards);
+    }
+  }
+  if (best < 0 || s_in > s_out * (1 + 1e-9)) return *gauge = -1, -1;
+  *gauge = 1 / s_out;
+  return best;
+}
+
+bool WrenchGauge::Reaches(const Wrench& w) const {
+  double gauge = 0;
+  ExitFacet(w, &gauge);
+  return gauge >= 0;
+}
+
+double WrenchGauge::Gauge(const Wrench& w) const {
+  double gauge = 0;
+  ExitFacet(w, &gauge);
+  return gauge;
+}
+
+Eigen::VectorXd WrenchGauge::Decompose(const Wrench& w) const {
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(static_cast<int>(points_.size()));
+  double gauge = 0;
+  if (ExitFacet(w, &gauge) < 0) return lambda;  // w = 0, or out of reach
+  // the exit point w / gauge as a convex combination of the vertices of a facet it lies on:
+  // among the facets of (nearly) the same gauge (Qt splits a flat facet into simplices), the one
+  // whose barycentric weights are least negative
+  const Wrench x = w / gauge;
+  double best_min = -std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, kDim, 1> best_mu = Eigen::Matrix<double, kDim, 1>::Zero();
+  int best = -1;
+  for (std::size_t f = 0; f < offsets_.size(); ++f) {
+    if (!(-offsets_[f] > 0)) continue;
+    const double g = normals_[f].dot(w) / -offsets_[f];
+    if (g < gauge * (1 - 1e-9)) continue;
+    Eigen::Matrix<double, kDim, kDim> V;
+    for (int k = 0; k < kDim; ++k) V.col(k) = points_[vertices_[f][k]];
+    const Eigen::Matrix<double, kDim, 1> mu = V.fullPivLu().solve(x);
+    // (a degenerate simplex of a triangulated facet has no exact solution)
+    if (!mu.allFinite() || (V * mu - x).norm() > 1e-9 * x.norm()) continue;
+    if (mu.minCoeff() > best_min) {
+      best_min = mu.minCoeff();
+      best_mu = mu;
+      best = static_cast<int>(f);
+    }
+    if (best_min >= -1e-12) break;
+  }
+  if (best < 0) return lambda;
+  // rounding: no negative weights, the sum kept at the gauge
+  best_mu = best_mu.cwiseMax(0.0);
+  const double sum = best_mu.sum();
+  if (sum > 0) best_mu /= sum;
+  for (int k = 0; k < kDim; ++k) lambda[vertices_[best][k]] += gauge * best_mu[k];
+  return lambda;
+}
+
+}  // namespace graspsim::planner

@@ -3,6 +3,7 @@
 // threads may compute hulls at once). Plain values in, plain values out; Qhull stays in the .cpp.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,48 @@ enum class Completion {
 /// failure (ok = false).
 WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merge,
                                   Completion completion, double tolerance, bool need_volume);
+
+}  // namespace graspsim::planner
+
+namespace graspsim::planner {
+
+/// The grasp's least-force decomposition of a wrench: the full hull (Qhull "Qt", simplicial
+/// facets) of the wrenches w_k, kept to write any wrench w as a non-negative combination
+/// sum_k lambda_k w_k = w with the least sum of weights: the linear program min sum lambda,
+/// lambda >= 0 (6 rows), whose value is the hull's gauge of w, solved on the facet through which
+/// the ray along w leaves the hull (at most 6 weights are non-zero). With friction-cone edge
+/// wrenches of unit normal force (FrictionConeWrenches), the weights are the contacts' forces
+/// along their cone edges and the sum is the least total normal force that exerts w: the
+/// grasp-force optimisation of a force-closure grasp (Kerr & Roth 1986, Int J Robot Res 4(4):3,
+/// linearised). Thread-safe once built.
+class WrenchGauge {
+ public:
+  /// Builds the hull. ok() is false (and error() says why) when Qhull fails (fewer than 7
+  /// wrenches, or all of them in a hyperplane).
+  explicit WrenchGauge(const std::vector<Wrench>& wrenches);
+  bool ok() const { return ok_; }
+  const std::string& error() const { return error_; }
+  int num_facets() const { return static_cast<int>(offsets_.size()); }
+  /// Whether w is a non-negative combination of the wrenches (always, when the origin is
+  /// strictly inside the hull: force closure). Requires ok().
+  bool Reaches(const Wrench& w) const;
+  /// The least sum of weights that exerts w (0 for w = 0); -1 when w is out of reach. Requires
+  /// ok().
+  double Gauge(const Wrench& w) const;
+  /// The weights, one per wrench given to the constructor, >= 0, with sum_k lambda_k w_k = w
+  /// (to rounding) and sum_k lambda_k = Gauge(w); all 0 for w = 0 or out of reach. Requires
+  /// ok().
+  Eigen::VectorXd Decompose(const Wrench& w) const;
+
+ private:
+  // the facet the ray along w leaves by and its gauge (-1 for w = 0)
+  int ExitFacet(const Wrench& w, double* gauge) const;
+  std::vector<Wrench> points_;
+  std::vector<Wrench> normals_;               // outward unit normals
+  std::vector<double> offsets_;               // n . x + offset = 0, offset < 0
+  std::vector<std::array<int, 6>> vertices_;  // each facet's 6 vertices (point indices)
+  bool ok_ = false;
+  std::string error_;
+};
 
 }  // namespace graspsim::planner

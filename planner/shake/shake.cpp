@@ -421,8 +421,14 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   std::vector<Vector3d> fields;
   if (exact) {
     constexpr int kFieldSamples = 240;
-    for (int k = 0; k <= kFieldSamples; ++k)
-      fields.push_back(PhaseGravity(ph, grasp.X_WH(), p, hold * k / kFieldSamples, hold));
+    // links mode: the grip for the whole test (ShakeParams::task_grip)
+    std::vector<ShakePhase> all{ph};
+    if (p.mode == ShakeMode::kExactLinks && p.task_grip) all = MakePhases(grasp.X_WH(), p);
+    for (const ShakePhase& q : all) {
+      const double qhold = q.name == "oscillate" ? p.oscillation_s : p.duration_s;
+      for (int k = 0; k <= kFieldSamples; ++k)
+        fields.push_back(PhaseGravity(q, grasp.X_WH(), p, qhold * k / kFieldSamples, qhold));
+    }
   }
   const Rig rig = p.mode == ShakeMode::kExactMesh ? shake_internal::BuildExactRig(w, grasp, part, p, fields)
                   : p.mode == ShakeMode::kExactLinks
@@ -495,9 +501,12 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   };
   // links mode: each contact link's drive presses its squeeze (times the reflex's factor) and
   // its share of the load g the part feels (people's grip follows the load in phase)
+  std::vector<Vector3d> grip_W;  // the least-force grip's contact forces for g
   const auto follow_load = [&](const Vector3d& g) {
+    if (rig.load_grip) rig.load_grip->Forces(g, grip_W);
     for (const shake_internal::LinkLoad& l : rig.link_loads) {
-      const Vector3d f = reflex.scale * l.squeeze_J + l.load_J * g;
+      Vector3d f = reflex.scale * l.squeeze_J + l.load_J * g;
+      if (rig.load_grip) f += rig.load_grip->fit * (l.R_JW * grip_W[l.contact]);
       for (int k = 0; k < 3; ++k) w.SetJointDriveFeedforward(l.joint, k, f[k]);
     }
   };

@@ -15,6 +15,9 @@
 // Links mode (opt-in): the exact mesh and the moving hand too, but each contact link is a body of
 // its own on three linear drives from the palm, each capped by the finger's joint torques through
 // J^T at the contact (no joint chain in the solver; 1/960 s and 200 iterations, kLinksTimestep).
+// Its grip is set for the whole test (task_grip) and, where the contacts' friction can hold the
+// load at all, presses the least total force that holds it at each moment plus a standing
+// squeeze (least_force_grip).
 // Hull mode (the default and reference, the implementation before issue 11): the part is a dynamic convex
 // hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
@@ -139,6 +142,21 @@ struct ShakeParams {
   /// and load forces (Flanagan & Wing 1993). false: the drives press the squeeze only and the
   /// load is held by their stiffness as the link is pushed from its place.
   bool follow_load = true;
+  /// Links mode: the grip is set for the whole test, as a person grips a part for a task they
+  /// know (Johansson & Westling 1988, Exp Brain Res 71:59: the grip force is programmed from the
+  /// load expected): every trial presses the squeeze the largest field of any trial needs (its
+  /// gravity, ramp and shake), not only its own. false: each trial's own (before session 15).
+  bool task_grip = true;
+  /// Links mode with follow_load, when the contacts' narrowed cones (mu / grip_safety) can hold
+  /// every field of the grip's trials: each contact link's drive presses, in phase with the load,
+  /// its share of the least total normal force that holds the part's load at that moment (the
+  /// grasp-force optimisation of Kerr & Roth 1986 on the linearised cones: shake_internal::
+  /// LoadGrip), plus a standing balanced squeeze of standing_grip times that force's peak (at
+  /// least min_grip_force_n). Both are scaled down together to 70% of the binding joint's cap.
+  /// false, or out of the cones' reach: the balanced squeeze set by the grip rule above plus the
+  /// least-norm shares of the load (before session 15).
+  bool least_force_grip = true;
+  double standing_grip = 1.0;
   /// Largest joint torques, the fingers' maximal strength. Purves & Berme (1980, J Biomed Eng
   /// 2:285) measured the index finger's joint loads while twisting a jar lid as hard as people
   /// could: up to 1.0 N m at the MCP and 0.6 N m at the PIP joint, abduction "of comparable

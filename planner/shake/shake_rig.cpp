@@ -7,6 +7,8 @@
 #include <numbers>
 #include <variant>
 
+#include "planner/quality/quality.h"
+
 namespace graspsim::planner::shake_internal {
 namespace {
 
@@ -336,6 +338,46 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
 
 namespace {
 
+// The cone edges (8 per contact, unit normal force, torques about p_WC in N m) of the contacts
+// at p_W pressing along u_W.
+constexpr int kGripEdges = 8;
+std::vector<Wrench> GripEdges(const std::vector<Vector3d>& p_W, const std::vector<Vector3d>& u_W,
+                              double mu, const Vector3d& p_WC) {
+  std::vector<Wrench> edges;
+  for (std::size_t i = 0; i < p_W.size(); ++i) {
+    Contact c;
+    c.p_W = p_W[i];
+    c.n_W = u_W[i];
+    for (const Wrench& w : FrictionConeWrenches(c, p_WC, mu, kGripEdges, 1.0)) edges.push_back(w);
+  }
+  return edges;
+}
+
+}  // namespace
+
+LoadGrip::LoadGrip(const std::vector<Vector3d>& p_W, const std::vector<Vector3d>& u_W, double mu,
+                   double mass, const Vector3d& p_WC)
+    : gauge_(GripEdges(p_W, u_W, mu, p_WC)), mass_(mass) {
+  for (const Wrench& w : GripEdges(p_W, u_W, mu, p_WC)) edge_force_.push_back(w.head<3>());
+}
+
+bool LoadGrip::Reaches(const Vector3d& a_W) const {
+  Wrench w;
+  w << -mass_ * a_W, Vector3d::Zero();
+  return gauge_.Reaches(w);
+}
+
+void LoadGrip::Forces(const Vector3d& a_W, std::vector<Vector3d>& f_W) const {
+  f_W.assign(edge_force_.size() / kGripEdges, Vector3d::Zero());
+  Wrench w;
+  w << -mass_ * a_W, Vector3d::Zero();
+  const Eigen::VectorXd lambda = gauge_.Decompose(w);
+  for (std::size_t k = 0; k < edge_force_.size(); ++k)
+    if (lambda[k] > 0) f_W[k / kGripEdges] += lambda[k] * edge_force_[k];
+}
+
+namespace {
+
 // Links mode: how far (m) from its grasped place a contact link's drive reaches its cap.
 constexpr double kLinkHoldSpan = 0.002;
 // Links mode: each contact link's share of the part's mass (at most half of it for all).
@@ -387,7 +429,37 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // each contact link's least-norm share of a load on the part (GripForce, and the drives'
   // feed-forward below)
   const Eigen::MatrixXd shares = LoadShares(ContactLinks(grasp), part);
-  const double squeeze = GripForce(grasp, part, p, fields_W, shares);
+  // a force-closure grasp: the least-force grip for the load (ShakeParams::least_force_grip)
+  std::shared_ptr<LoadGrip> grip;
+  std::vector<Vector3d> contact_u;
+  if (p.least_force_grip && p.follow_load) {
+    std::vector<Vector3d> contact_p;
+    for (const ContactLink* c : ContactLinks(grasp)) {
+      contact_p.push_back(c->p_W);
+      contact_u.push_back(c->u_W);
+    }
+    grip = std::make_shared<LoadGrip>(contact_p, contact_u, std::max(p.mu, 0.05) / p.grip_safety,
+                                      part.mass, part.X_WB.translation());
+    if (!grip->ok() || !std::all_of(fields_W.begin(), fields_W.end(),
+                                    [&](const Vector3d& a) { return grip->Reaches(a); }))
+      grip.reset();
+  }
+  // the balanced squeeze: the grip rule's (GripForce), or on top of the load grip the standing
+  // squeeze, standing_grip times the load grip's peak total normal force
+  double squeeze = p.min_grip_force_n;
+  if (grip) {
+    std::vector<Vector3d> f_W;
+    double peak = 0;
+    for (const Vector3d& a : fields_W) {
+      grip->Forces(a, f_W);
+      double normal = 0;
+      for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
+      peak = std::max(peak, normal);
+    }
+    squeeze = std::max(squeeze, p.standing_grip * peak);
+  } else {
+    squeeze = GripForce(grasp, part, p, fields_W, shares);
+  }
   int index = -1;
   for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
     const PreparedHand& h = grasp.hands[hi];
@@ -418,10 +490,34 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     for (int k = 0; k < 3; ++k)
       if (std::abs(d.squeeze[k]) > 0)
         fit_max = std::min(fit_max, kSqueezeCapShare * d.cap[k] / std::abs(d.squeeze[k]));
-  const double fit = std::min(1.0, fit_max);
+  double fit = std::min(1.0, fit_max);
   rig.squeeze_n = squeeze * fit;
   rig.grip_needed_n = squeeze;
   rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
+  if (grip) {
+    // the least-force grip holds the load; the balanced squeeze (`squeeze`, here the standing
+    // grip) comes on top: the sum fits the caps (kSqueezeCapShare of each) at every field
+    std::vector<Vector3d> f_W;
+    double need = 0, fit_all = kInfinity;
+    for (const Vector3d& a : fields_W) {
+      grip->Forces(a, f_W);
+      double normal = 0;
+      for (const LinkDrive& d : drives) {
+        const Vector3d total = d.squeeze + d.X_WJ.linear().transpose() * f_W[d.index];
+        for (int k = 0; k < 3; ++k)
+          if (std::abs(total[k]) > 0)
+            fit_all = std::min(fit_all, kSqueezeCapShare * d.cap[k] / std::abs(total[k]));
+      }
+      for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
+      need = std::max(need, normal + squeeze);
+    }
+    fit = std::min(1.0, fit_all);
+    grip->fit = fit;
+    rig.grip_needed_n = need;
+    rig.squeeze_n = need * fit;
+    rig.reflex_scale = std::isfinite(fit_max) ? std::max(1.0, fit_max / fit) : 1.0;
+    rig.load_grip = grip;
+  }
 
   // the palms, with every link that is not a contact link's body, in the part's principal frame
   sim::BodyParams palm;
@@ -477,12 +573,15 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     }
     LinkLoad load;
     load.joint = world.AddJoint(j);
+    load.contact = d.index;
+    load.R_JW = d.X_WJ.linear().transpose();
     load.squeeze_J = fit * d.squeeze;
     // its share of the load: its contact's share of the part's m g, and the field on its own
     // link (the palm pulls the link, the link holds the part)
     const Matrix3d R_JW = d.X_WJ.linear().transpose();
-    load.load_J = R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
-                          link_mass * Matrix3d::Identity());
+    load.load_J = grip ? Matrix3d(link_mass * R_JW)
+                       : Matrix3d(R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
+                                          link_mass * Matrix3d::Identity()));
     rig.link_loads.push_back(load);
   }
   return rig;

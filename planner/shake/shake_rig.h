@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hand/hand_model.h"
+#include "planner/quality/wrench_hull.h"
 #include "planner/shake/shake.h"
 #include "sim/collision_world.h"
 #include "sim/dynamics_world.h"
@@ -64,8 +65,33 @@ inline constexpr double kHullMargin = 0.0005;
 /// squeeze_J (N, J) times the grip reflex's factor plus load_J g, g the field on the part (W).
 struct LinkLoad {
   int joint = -1;
+  int contact = -1;                  ///< its index in ContactLinks (LoadGrip::Forces)
+  Eigen::Matrix3d R_JW = Eigen::Matrix3d::Identity();
   Eigen::Vector3d squeeze_J = Eigen::Vector3d::Zero();
   Eigen::Matrix3d load_J = Eigen::Matrix3d::Zero();
+};
+
+/// Links mode: the contact forces that hold the part's load with the least total normal force,
+/// each inside its friction cone narrowed by ShakeParams::grip_safety (planner::WrenchGauge over
+/// the contact links' cone edges), scaled by `fit` (the fingers' strength).
+class LoadGrip {
+ public:
+  /// From the contact links (ContactLinks order), their cones' edges with mu (narrowed), the
+  /// part's mass and centre of mass p_WC. ok() is false when Qhull found no 6D hull.
+  LoadGrip(const std::vector<Eigen::Vector3d>& p_W, const std::vector<Eigen::Vector3d>& u_W,
+           double mu, double mass, const Eigen::Vector3d& p_WC);
+  bool ok() const { return gauge_.ok(); }
+  /// Whether the contacts can hold the part against the field a_W at all (Forces' sum exerts it).
+  bool Reaches(const Eigen::Vector3d& a_W) const;
+  /// The contact forces (W, on the part, one per contact link, unscaled) that hold the part
+  /// against the field a_W (m/s^2): they exert -mass a_W about the centre of mass.
+  void Forces(const Eigen::Vector3d& a_W, std::vector<Eigen::Vector3d>& f_W) const;
+  double fit = 1;
+
+ private:
+  WrenchGauge gauge_;
+  std::vector<Eigen::Vector3d> edge_force_;  // every cone edge's force, 8 per contact link
+  double mass_ = 0;
 };
 
 /// What was placed in the world.
@@ -83,6 +109,9 @@ struct Rig {
   /// kSqueezeCapShare of its cap, >= 1: how far the grip reflex may raise it
   double reflex_scale = 1;
   std::vector<LinkLoad> link_loads;  ///< links mode: every contact link's drive
+  /// links mode, a force-closure grasp: the least-force grip that holds the load (LoadGrip); then
+  /// each drive presses squeeze_J (times the reflex) + load_J g + its contact's LoadGrip force
+  std::shared_ptr<const LoadGrip> load_grip;
 };
 
 /// Exact and links modes: the squeeze is the one a person would use for the fields fields_W

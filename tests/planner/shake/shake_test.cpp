@@ -109,8 +109,10 @@ TEST(ShakeTest, EachTrialIsSqueezedAsHardAsItsLoadNeedsAtTheContacts) {
   // pads' axis is carried by their normal forces, so the far pad only has to stay on (a squeeze
   // of m g); across it by friction with the 40% margin at each pad (1.4 m g / mu); the shake
   // adds its amplitude (1.4 m (g + a) / mu)
+  // (the links mode with its grip for each trial alone: ShakeParams::task_grip off)
   for (const ShakeMode mode : {ShakeMode::kExactMesh, ShakeMode::kExactLinks}) {
     ShakeParams p = mode == ShakeMode::kExactMesh ? FastParams(0.8) : LinksParams(0.8);
+    p.task_grip = false;
     const double m = 0.2;
     const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(m), p);
     ASSERT_EQ(r.phases.size(), 7u);
@@ -125,6 +127,19 @@ TEST(ShakeTest, EachTrialIsSqueezedAsHardAsItsLoadNeedsAtTheContacts) {
     for (int k = 0; k < 7; ++k)
       EXPECT_NEAR(heavy.phases[k].squeeze_n, 2 * r.phases[k].squeeze_n, 1e-6) << r.phases[k].name;
   }
+}
+
+TEST(ShakeLinks, TheGripIsSetForTheWholeTestsLargestLoad) {
+  // a person grips for the task (ShakeParams::task_grip): every trial presses the squeeze of the
+  // test's largest field, the shake's 1.4 m (g + a) / mu, also the trials of gravity alone
+  const ShakeParams p = LinksParams(0.8);
+  ASSERT_TRUE(p.task_grip);
+  const double m = 0.2;
+  const ShakeReport r = ShakeTestReport(PadHand(), PadGrasp(), BoxPart(m), p);
+  ASSERT_EQ(r.phases.size(), 7u);
+  for (const ShakePhase& ph : r.phases)
+    EXPECT_NEAR(ph.squeeze_n, 1.4 * m * (9.81 + 5) / 0.8, 1e-6) << ph.name;
+  EXPECT_TRUE(r.outcome.passed) << r.outcome.verdict;
 }
 
 TEST(ShakeLinks, DrivesThatFollowTheLoadHoldThePartStillerThanTheirStiffnessAlone) {
