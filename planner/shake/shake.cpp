@@ -408,7 +408,7 @@ double LimitRatio(double slip_m, double angle_rad, const ShakeParams& p) {
 void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
               const ShakeParams& p, double timeline, ShakePhase& ph, double* offset,
               int index, std::vector<ShakeFrame>& frames,
-              PhaseMoments* moments) {
+              PhaseMoments* moments, shake_internal::GripCache* grip_cache) {
   // exact and links modes: the part stays on its exact mesh and the hand moves
   const bool exact = p.mode != ShakeMode::kConvexHull;
   const double dt = p.timestep_s;
@@ -432,7 +432,7 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   }
   const Rig rig = p.mode == ShakeMode::kExactMesh ? shake_internal::BuildExactRig(w, grasp, part, p, fields)
                   : p.mode == ShakeMode::kExactLinks
-                      ? shake_internal::BuildLinksRig(w, grasp, part, p, fields)
+                      ? shake_internal::BuildLinksRig(w, grasp, part, p, fields, grip_cache)
                       : shake_internal::BuildHullRig(w, grasp, part, p);
   if (offset) {
     *offset = 0;
@@ -502,11 +502,12 @@ void RunPhase(const PreparedGrasp& grasp, const PreparedPart& part,
   // links mode: each contact link's drive presses its squeeze (times the reflex's factor) and
   // its share of the load g the part feels (people's grip follows the load in phase)
   std::vector<Vector3d> grip_W;  // the least-force grip's contact forces for g
+  shake_internal::LoadGrip::Memo grip_memo;
   const auto follow_load = [&](const Vector3d& g) {
-    if (rig.load_grip) rig.load_grip->Forces(g, grip_W);
+    if (rig.load_grip) rig.load_grip->Forces(g, grip_W, &grip_memo);
     for (const shake_internal::LinkLoad& l : rig.link_loads) {
       Vector3d f = reflex.scale * l.squeeze_J + l.load_J * g;
-      if (rig.load_grip) f += rig.load_grip->fit * (l.R_JW * grip_W[l.contact]);
+      if (rig.load_grip) f += rig.load_grip_fit * (l.R_JW * grip_W[l.contact]);
       for (int k = 0; k < 3; ++k) w.SetJointDriveFeedforward(l.joint, k, f[k]);
     }
   };
@@ -707,12 +708,13 @@ ShakeReport ShakePrepared(const PreparedGrasp& grasp, const PreparedPart& part,
   report.phases = MakePhases(grasp.X_WH(), params);
   std::vector<PhaseMoments> moments(params.record_strip ? report.phases.size() : 0);
   double timeline = 0, offset = 0;
+  shake_internal::GripCache grip_cache;  // the links mode's grip, shared by the trials
   for (std::size_t i = 0; i < report.phases.size(); ++i) {
     ShakePhase& ph = report.phases[i];
     ph.start_s = timeline;
     RunPhase(grasp, part, params, timeline, ph, i == 0 ? &offset : nullptr,
              static_cast<int>(i), report.trajectory,
-             params.record_strip ? &moments[i] : nullptr);
+             params.record_strip ? &moments[i] : nullptr, &grip_cache);
     const double hold = ph.name == "oscillate" ? params.oscillation_s : params.duration_s;
     timeline += (std::lround(params.settle_s / params.timestep_s) +
                  std::max(1L, std::lround(hold / params.timestep_s))) *

@@ -367,7 +367,22 @@ bool LoadGrip::Reaches(const Vector3d& a_W) const {
   return gauge_.Reaches(w);
 }
 
-void LoadGrip::Forces(const Vector3d& a_W, std::vector<Vector3d>& f_W) const {
+void LoadGrip::Forces(const Vector3d& a_W, std::vector<Vector3d>& f_W, Memo* memo) const {
+  if (memo && !memo->f_W.empty() && a_W.dot(memo->a_W) > 0 &&
+      a_W.cross(memo->a_W).norm() <= 1e-12 * a_W.norm() * memo->a_W.norm()) {
+    const double scale = a_W.norm() / memo->a_W.norm();
+    f_W.resize(memo->f_W.size());
+    for (std::size_t i = 0; i < f_W.size(); ++i) f_W[i] = scale * memo->f_W[i];
+    return;
+  }
+  Solve(a_W, f_W);
+  if (memo && !a_W.isZero()) {
+    memo->a_W = a_W;
+    memo->f_W = f_W;
+  }
+}
+
+void LoadGrip::Solve(const Vector3d& a_W, std::vector<Vector3d>& f_W) const {
   f_W.assign(edge_force_.size() / kGripEdges, Vector3d::Zero());
   Wrench w;
   w << -mass_ * a_W, Vector3d::Zero();
@@ -410,7 +425,7 @@ double LinkForceCap(const PreparedHand& h, const std::vector<int>& sharing, int 
 }
 
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& p, const std::vector<Vector3d>& fields_W) {
+                  const ShakeParams& p, const std::vector<Vector3d>& fields_W, GripCache* cache) {
   Rig rig;
   // the part's side of the soft contact (SetHandSurface), and the patch's resistance to rolling
   // (ShakeParams::contact_patch_radius_m: a/4 with the hand's friction 1, Bullet's combination)
@@ -429,37 +444,52 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   // each contact link's least-norm share of a load on the part (GripForce, and the drives'
   // feed-forward below)
   const Eigen::MatrixXd shares = LoadShares(ContactLinks(grasp), part);
-  // a force-closure grasp: the least-force grip for the load (ShakeParams::least_force_grip)
-  std::shared_ptr<LoadGrip> grip;
+  // the least-force grip for the load (ShakeParams::least_force_grip), built once per grasp
   std::vector<Vector3d> contact_u;
-  if (p.least_force_grip && p.follow_load) {
+  for (const ContactLink* c : ContactLinks(grasp)) contact_u.push_back(c->u_W);
+  GripCache local;
+  GripCache& memo = cache ? *cache : local;
+  if (p.least_force_grip && p.follow_load && !memo.grip_built) {
     std::vector<Vector3d> contact_p;
-    for (const ContactLink* c : ContactLinks(grasp)) {
-      contact_p.push_back(c->p_W);
-      contact_u.push_back(c->u_W);
-    }
-    grip = std::make_shared<LoadGrip>(contact_p, contact_u, std::max(p.mu, 0.05) / p.grip_safety,
-                                      part.mass, part.X_WB.translation());
-    if (!grip->ok() || !std::all_of(fields_W.begin(), fields_W.end(),
-                                    [&](const Vector3d& a) { return grip->Reaches(a); }))
-      grip.reset();
+    for (const ContactLink* c : ContactLinks(grasp)) contact_p.push_back(c->p_W);
+    auto grip = std::make_shared<LoadGrip>(contact_p, contact_u, std::max(p.mu, 0.05) / p.grip_safety,
+                                           part.mass, part.X_WB.translation());
+    if (grip->ok()) memo.grip = grip;
+    memo.grip_built = true;
   }
-  // the balanced squeeze: the grip rule's (GripForce), or on top of the load grip the standing
-  // squeeze, standing_grip times the load grip's peak total normal force
-  double squeeze = p.min_grip_force_n;
-  if (grip) {
-    std::vector<Vector3d> f_W;
-    double peak = 0;
-    for (const Vector3d& a : fields_W) {
-      grip->Forces(a, f_W);
-      double normal = 0;
-      for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
-      peak = std::max(peak, normal);
+  // the grip for these fields (the task grip's are every trial's): whether the least-force grip
+  // reaches them all, and the balanced squeeze: the grip rule's (GripForce), or on top of the
+  // load grip the standing squeeze, standing_grip times the load grip's peak total normal force
+  const bool fresh = !memo.set || memo.fields_W != fields_W;
+  if (fresh) {
+    memo.set = true;
+    memo.fields_W = fields_W;
+    memo.reached = memo.grip != nullptr;
+    // (a field along the last one's direction is reached if that one was)
+    for (std::size_t k = 0; memo.reached && k < fields_W.size(); ++k) {
+      const Vector3d& a = fields_W[k];
+      const bool along = k > 0 && a.dot(fields_W[k - 1]) > 0 &&
+                         a.cross(fields_W[k - 1]).norm() <= 1e-12 * a.norm() * fields_W[k - 1].norm();
+      memo.reached = along || memo.grip->Reaches(a);
     }
-    squeeze = std::max(squeeze, p.standing_grip * peak);
-  } else {
-    squeeze = GripForce(grasp, part, p, fields_W, shares);
+    memo.squeeze = p.min_grip_force_n;
+    if (memo.reached) {
+      std::vector<Vector3d> f_W;
+      LoadGrip::Memo last;
+      double peak = 0;
+      for (const Vector3d& a : fields_W) {
+        memo.grip->Forces(a, f_W, &last);
+        double normal = 0;
+        for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
+        peak = std::max(peak, normal);
+      }
+      memo.squeeze = std::max(memo.squeeze, p.standing_grip * peak);
+    } else {
+      memo.squeeze = GripForce(grasp, part, p, fields_W, shares);
+    }
   }
+  const std::shared_ptr<const LoadGrip> grip = memo.reached ? memo.grip : nullptr;
+  const double squeeze = memo.squeeze;
   int index = -1;
   for (std::size_t hi = 0; hi < grasp.hands.size(); ++hi) {
     const PreparedHand& h = grasp.hands[hi];
@@ -495,26 +525,35 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
   rig.grip_needed_n = squeeze;
   rig.reflex_scale = std::isfinite(fit_max) ? fit_max / fit : 1.0;
   if (grip) {
-    // the least-force grip holds the load; the balanced squeeze (`squeeze`, here the standing
-    // grip) comes on top: the sum fits the caps (kSqueezeCapShare of each) at every field
-    std::vector<Vector3d> f_W;
-    double need = 0, fit_all = kInfinity;
-    for (const Vector3d& a : fields_W) {
-      grip->Forces(a, f_W);
-      double normal = 0;
-      for (const LinkDrive& d : drives) {
-        const Vector3d total = d.squeeze + d.X_WJ.linear().transpose() * f_W[d.index];
-        for (int k = 0; k < 3; ++k)
-          if (std::abs(total[k]) > 0)
-            fit_all = std::min(fit_all, kSqueezeCapShare * d.cap[k] / std::abs(total[k]));
+    // the least-force grip holds the load, the standing squeeze on top: both scaled down
+    // together (fit) so that their sum needs at most kSqueezeCapShare of any drive's cap at any
+    // field. (Scaling the standing squeeze first, the load's grip only once the standing one is
+    // gone, let the shipped cylinder's 4 best grasps slip out under the task grip, where the
+    // common scale held all 4, measured.)
+    if (fresh) {
+      std::vector<Vector3d> f_W;
+      LoadGrip::Memo last;
+      memo.peak = 0;
+      memo.fit = kInfinity;
+      for (const Vector3d& a : fields_W) {
+        grip->Forces(a, f_W, &last);
+        double normal = 0;
+        for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
+        memo.peak = std::max(memo.peak, normal);
+        for (const LinkDrive& d : drives) {
+          const Vector3d total = d.squeeze + d.X_WJ.linear().transpose() * f_W[d.index];
+          for (int k = 0; k < 3; ++k)
+            if (std::abs(total[k]) > 0)
+              memo.fit = std::min(memo.fit, kSqueezeCapShare * d.cap[k] / std::abs(total[k]));
+        }
       }
-      for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
-      need = std::max(need, normal + squeeze);
     }
-    fit = std::min(1.0, fit_all);
-    grip->fit = fit;
-    rig.grip_needed_n = need;
-    rig.squeeze_n = need * fit;
+    fit = std::min(1.0, memo.fit);
+    rig.load_grip_fit = fit;
+    // what the load needs is the least force (and the least squeeze); the hand aims for the
+    // standing squeeze on top, both as the caps allow
+    rig.grip_needed_n = memo.peak + p.min_grip_force_n;
+    rig.squeeze_n = fit * (memo.peak + squeeze);
     rig.reflex_scale = std::isfinite(fit_max) ? std::max(1.0, fit_max / fit) : 1.0;
     rig.load_grip = grip;
   }

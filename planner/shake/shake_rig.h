@@ -83,15 +83,38 @@ class LoadGrip {
   bool ok() const { return gauge_.ok(); }
   /// Whether the contacts can hold the part against the field a_W at all (Forces' sum exerts it).
   bool Reaches(const Eigen::Vector3d& a_W) const;
+  /// The last field solved for and its forces: a field along the same direction (a ramp, a
+  /// constant gravity) scales them instead of solving again (the least force is homogeneous).
+  struct Memo {
+    Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> f_W;
+  };
   /// The contact forces (W, on the part, one per contact link, unscaled) that hold the part
-  /// against the field a_W (m/s^2): they exert -mass a_W about the centre of mass.
-  void Forces(const Eigen::Vector3d& a_W, std::vector<Eigen::Vector3d>& f_W) const;
-  double fit = 1;
+  /// against the field a_W (m/s^2): they exert -mass a_W about the centre of mass. With a memo
+  /// (one per thread), solved again only when the field turns.
+  void Forces(const Eigen::Vector3d& a_W, std::vector<Eigen::Vector3d>& f_W,
+              Memo* memo = nullptr) const;
 
  private:
+  void Solve(const Eigen::Vector3d& a_W, std::vector<Eigen::Vector3d>& f_W) const;
   WrenchGauge gauge_;
   std::vector<Eigen::Vector3d> edge_force_;  // every cone edge's force, 8 per contact link
   double mass_ = 0;
+};
+
+/// Links mode: what the trials of one grasp share (one per grasp, on the thread that runs its
+/// trials): its least-force grip, built once, and the grip set for the last fields (the task
+/// grip's fields are every trial's).
+struct GripCache {
+  bool grip_built = false;
+  std::shared_ptr<const LoadGrip> grip;  ///< null: no 6D wrench hull
+  bool set = false;
+  std::vector<Eigen::Vector3d> fields_W;  ///< the fields the values below are for
+  bool reached = false;                   ///< the least-force grip holds every one of them
+  double squeeze = 0;                     ///< the balanced squeeze (N)
+  /// least-force grip: its peak total normal force (N), and the scale at which it and the
+  /// standing squeeze reach the caps' share
+  double peak = 0, fit = 1;
 };
 
 /// What was placed in the world.
@@ -110,8 +133,10 @@ struct Rig {
   double reflex_scale = 1;
   std::vector<LinkLoad> link_loads;  ///< links mode: every contact link's drive
   /// links mode, a force-closure grasp: the least-force grip that holds the load (LoadGrip); then
-  /// each drive presses squeeze_J (times the reflex) + load_J g + its contact's LoadGrip force
+  /// each drive presses squeeze_J (times the reflex) + load_J g + load_grip_fit times its
+  /// contact's LoadGrip force (load_grip_fit: the fingers' strength, <= 1)
   std::shared_ptr<const LoadGrip> load_grip;
+  double load_grip_fit = 1;
 };
 
 /// Exact and links modes: the squeeze is the one a person would use for the fields fields_W
@@ -133,8 +158,10 @@ Rig BuildExactRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
 /// direction and two tangents (its turns locked): each presses with its share of the squeeze
 /// and holds the link's grasped place with at most the force the finger's joint caps allow at
 /// the contact in that direction (J^T: the cap of every joint of the finger over its lever).
+/// `cache` (may be null): the grasp's GripCache, shared by its trials.
 Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const PreparedPart& part,
-                  const ShakeParams& params, const std::vector<Eigen::Vector3d>& fields_W);
+                  const ShakeParams& params, const std::vector<Eigen::Vector3d>& fields_W,
+                  GripCache* cache);
 
 /// Links mode: the largest force (N) along unit v_W at p_W on link `link` of hand h that its
 /// finger's joints can hold, each joint with range (not a metacarpal's few degrees) giving at

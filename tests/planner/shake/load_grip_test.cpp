@@ -74,7 +74,7 @@ TEST(LoadGrip, AnOffCentreLoadIsHeldWithItsTorqueToo) {
   ASSERT_TRUE(grip.ok());
   Pinch about_c = pinch;
   for (Vector3d& p : about_c.p_W) p -= c;
-  for (const Vector3d g : {Vector3d(0, 0, -9.81), Vector3d(0, 9.81, 0), Vector3d(3, -4, 8)}) {
+  for (const Vector3d& g : {Vector3d(0, 0, -9.81), Vector3d(0, 9.81, 0), Vector3d(3, -4, 8)}) {
     ASSERT_TRUE(grip.Reaches(g));
     std::vector<Vector3d> f_W;
     grip.Forces(g, f_W);
