@@ -112,6 +112,14 @@ struct QualitySpec {
 /// The shake section: whether `plan` shakes its best grasps, how many, and the test's own
 /// parameters (their mu is the grasp's, set when a grasp is shaken).
 struct ShakeSpec {
+  /// A scene shakes in the links mode (`collision: exact_links`, its time step and solver
+  /// iterations) unless it names another: the part's exact mesh, every planned contact on its
+  /// surface (README "Shake test", session 15).
+  ShakeSpec() {
+    params.mode = ShakeMode::kExactLinks;
+    params.timestep_s = DefaultTimestep(params.mode);
+    params.solver_iterations = DefaultSolverIterations(params.mode);
+  }
   bool enabled = false;            ///< `plan` shakes the best `top` usable grasps after planning
   int top = 10;                    ///< how many of the best grasps to shake
   ShakeParams params;

@@ -18,7 +18,8 @@
 // Its grip is set for the whole test (task_grip) and, where the contacts' friction can hold the
 // load at all, presses the least total force that holds it at each moment plus a standing
 // squeeze (least_force_grip).
-// Hull mode (the default and reference, the implementation before issue 11): the part is a dynamic convex
+// Hull mode (ShakeParams' default and the reference, the implementation before issue 11; scenes
+// default to the links mode since session 15): the part is a dynamic convex
 // hull, the palm is fixed, and each contact link is pressed by a spring along its contact normal.
 //
 //   planner::ShakePart part = planner::ShakePartFromMesh(mesh_P, X_WP, 0.2, {}, 1000);
@@ -55,14 +56,13 @@ struct ShakePart {
   std::optional<Eigen::Matrix3d> I_Cm_W;
 };
 
-/// Which collision shape and hand model the test uses (see the top of this file). The default is
-/// still the convex hull: the exact mode with the articulated hand holds the ball's fingertip
-/// grasps but fails the shipped cylinder's and the mug's force-closure grasps (README "Shake
-/// test"), so it is opt-in.
-/// kExactLinks: the exact mesh and the moving hand too, but each contact link is its own body
-/// held to the palm by three drives capped by the finger's joint caps through J^T (the hull
-/// mode's sprung links, bounded like a human finger, at the exact mode's step): no joint chain
-/// in the solver.
+/// Which collision shape and hand model the test uses (see the top of this file). A scene's
+/// default (planner::ShakeSpec) is kExactLinks since session 15: the exact mesh and the moving
+/// hand, each contact link its own body held to the palm by three drives capped by the finger's
+/// joint caps through J^T (no joint chain in the solver); it agrees with epsilon on 85.7% of
+/// issue 11's study (README "Shake test"). ShakeParams' own default stays kConvexHull, the
+/// reference of the side-by-side benchmark. kExactMesh, the articulated hand, holds the ball's
+/// fingertip grasps but fails the shipped cylinder's and the mug's force-closure grasps.
 enum class ShakeMode { kExactMesh, kConvexHull, kExactLinks };
 
 /// Parameters of the test; lengths in m, times in s, forces in N, torques in N m.

@@ -313,7 +313,13 @@ TEST(SceneShake, EachCollisionModeGetsItsOwnTimeStepUnlessTheSceneGivesOne) {
   EXPECT_DOUBLE_EQ(
       Parse(Lines({kPart, "shake: {collision: exact, timestep_s: 0.001}"})).shake.params.timestep_s,
       0.001);
-  EXPECT_EQ(Parse(Lines({kPart})).shake.params.mode, ShakeMode::kConvexHull);  // the default
+  // the default, with or without a shake section: the links mode at its own step and iterations
+  for (const std::string& text : {Lines({kPart}), Lines({kPart, "shake: {top: 3}"})}) {
+    const ShakeParams p = Parse(text).shake.params;
+    EXPECT_EQ(p.mode, ShakeMode::kExactLinks);
+    EXPECT_DOUBLE_EQ(p.timestep_s, kLinksTimestep);
+    EXPECT_EQ(p.solver_iterations, kLinksSolverIterations);
+  }
   // the links mode's solver needs a finer step and more iterations
   const ShakeParams links = Parse(Lines({kPart, "shake: {collision: exact_links}"})).shake.params;
   EXPECT_EQ(links.mode, ShakeMode::kExactLinks);
