@@ -89,15 +89,25 @@ TEST(ShakeCli, ShakesTheTopGraspsAndWritesTheOutcomesBack) {
 
 TEST(ShakeCli, SaysWhenAContactLiesInsideTheHullTheShakeCollidesWith) {
   // the shipped tunnel console is a hollow shell: its grasps of the grab handle have contacts
-  // tens of mm inside its convex hull, which the default mode shakes against
+  // tens of mm inside its convex hull, which the hull mode shakes against (here a copy of the
+  // scene that picks it; a scene's default, the links mode, keeps them on the mesh)
   const fs::path dir = fs::temp_directory_path() / "graspsim_shake_cli_hull_note_test";
   fs::remove_all(dir);
+  fs::create_directories(dir);
   const std::string bin = GRASPSIM_BINARY;
-  const std::string scene = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/tunnel_console.yaml";
-  const Outcome plan =
-      Shell(bin + " plan " + scene + " -o " + dir.string() + " --grasps 300 -q --no-png");
+  const std::string scenes = std::string(GRASPSIM_SOURCE_DIR) + "/scenes/";
+  std::string text = Read(scenes + "tunnel_console.yaml");
+  ASSERT_EQ(text.find("\nshake:"), std::string::npos) << "the console scene gained a shake section";
+  for (std::size_t at = text.find("mesh: meshes/"); at != std::string::npos;
+       at = text.find("mesh: meshes/", at + 1))
+    text.replace(at, 6, "mesh: " + scenes);
+  const fs::path hull_scene = dir / "tunnel_console_hull.yaml";
+  std::ofstream(hull_scene) << text << "\nshake: {collision: hull}\n";
+  const Outcome plan = Shell(bin + " plan " + hull_scene.string() + " -o " + (dir / "out").string() +
+                             " --grasps 300 -q --no-png");
   ASSERT_EQ(plan.code, 0) << plan.out;
-  const Outcome shake = Shell(bin + " shake " + (dir / "grasps.json").string() + " --top 1 --no-png");
+  const fs::path grasps = dir / "out" / "grasps.json";
+  const Outcome shake = Shell(bin + " shake " + grasps.string() + " --top 1 --no-png");
   ASSERT_EQ(shake.code, 0) << shake.out;
   EXPECT_NE(shake.out.find("note:    1 of 1 shaken grasp has a contact up to "), std::string::npos)
       << shake.out;
@@ -105,8 +115,16 @@ TEST(ShakeCli, SaysWhenAContactLiesInsideTheHullTheShakeCollidesWith) {
                            "convex hull's; shake: {collision: exact}"),
             std::string::npos)
       << shake.out;
-  const nlohmann::json after = nlohmann::json::parse(Read(dir / "grasps.json"));
+  const nlohmann::json after = nlohmann::json::parse(Read(grasps));
   EXPECT_GT(after["grasps"][0]["shake"]["max_contact_offset_m"].get<double>(), 0.0005);
+  // the shipped scene itself shakes the same grasp on its exact mesh: no note
+  const Outcome exact = Shell(bin + " shake " + grasps.string() + " --top 1 --no-png --scene " +
+                              scenes + "tunnel_console.yaml");
+  ASSERT_EQ(exact.code, 0) << exact.out;
+  EXPECT_EQ(exact.out.find("note:"), std::string::npos) << exact.out;
+  const nlohmann::json on_mesh = nlohmann::json::parse(Read(grasps));
+  EXPECT_LT(on_mesh["grasps"][0]["shake"]["max_contact_offset_m"].get<double>(), 0.0005);
+  EXPECT_EQ(on_mesh["grasps"][0]["shake"]["collision_shape"], "exact mesh");
   fs::remove_all(dir);
 }
 

@@ -108,9 +108,9 @@ planner::GraspResult OneHandOf(const planner::GraspResult& pair, bool first) {
   return g;
 }
 
-// The shipped beam's best pair (the scene's 200 samples per hand) in the default mode, the beam
-// at 1 kg: the default 30 N spring per contact link cannot carry the scene's 9 kg (measured:
-// the top 10 pairs all slip, README "Two-hand grasps"), 1 kg it can with both hands.
+// The shipped beam's best pair (the scene's 200 samples per hand), the beam at 1 kg, in a scene's
+// default mode (links) and the hull mode: neither carries the scene's 9 kg (measured: the top 10
+// pairs all slip, README "Two-hand grasps"), 1 kg they can with both hands, not with one.
 TEST(BeamTwoHandsScene, BestPairHoldsALightBeamInTheShakeWhereEitherOfItsHandsAloneDropsIt) {
   const PlannedScene plan = PlanTwoHandScene("beam_two_hands.yaml", 200);
   ASSERT_TRUE(plan.second.has_value());
@@ -119,22 +119,28 @@ TEST(BeamTwoHandsScene, BestPairHoldsALightBeamInTheShakeWhereEitherOfItsHandsAl
   ASSERT_TRUE(best.usable()) << best.rejection;
   ASSERT_TRUE(best.pair.has_value());
   const SceneMeshes meshes = PrepareSceneMeshes(plan.scene);
-  planner::ShakeParams params = plan.scene.shake.params;
-  params.mu = best.quality.mu;
-  ASSERT_EQ(params.mode, planner::ShakeMode::kConvexHull);  // the default mode
+  planner::ShakeParams links = plan.scene.shake.params;
+  links.mu = best.quality.mu;
+  ASSERT_EQ(links.mode, planner::ShakeMode::kExactLinks);  // a scene's default mode
+  planner::ShakeParams hull = links;  // the reference mode, at its own step
+  hull.mode = planner::ShakeMode::kConvexHull;
+  hull.timestep_s = planner::DefaultTimestep(hull.mode);
+  hull.solver_iterations = planner::DefaultSolverIterations(hull.mode);
   const planner::ShakePart part = planner::ShakePartFromMesh(
       meshes.part_P, plan.request.X_WP, 1.0, plan.scene.part.p_PCm, 1000);
-  const planner::ShakeOutcome both =
-      planner::ShakeTest({plan.hand, &plan.second->hand}, best, part, params);
-  const planner::ShakeOutcome first =
-      planner::ShakeTest(plan.hand, OneHandOf(best, true), part, params);
-  const planner::ShakeOutcome second =
-      planner::ShakeTest(plan.second->hand, OneHandOf(best, false), part, params);
-  std::cout << "both hands: " << both.verdict << "\nfirst alone: " << first.verdict
-            << "\nsecond alone: " << second.verdict << "\n";
-  EXPECT_TRUE(both.passed) << both.verdict;
-  EXPECT_FALSE(first.passed) << first.verdict;
-  EXPECT_FALSE(second.passed) << second.verdict;
+  for (const planner::ShakeParams& params : {links, hull}) {
+    const planner::ShakeOutcome both =
+        planner::ShakeTest({plan.hand, &plan.second->hand}, best, part, params);
+    const planner::ShakeOutcome first =
+        planner::ShakeTest(plan.hand, OneHandOf(best, true), part, params);
+    const planner::ShakeOutcome second =
+        planner::ShakeTest(plan.second->hand, OneHandOf(best, false), part, params);
+    std::cout << "mode " << static_cast<int>(params.mode) << ": both hands: " << both.verdict
+              << "\nfirst alone: " << first.verdict << "\nsecond alone: " << second.verdict << "\n";
+    EXPECT_TRUE(both.passed) << both.verdict;
+    EXPECT_FALSE(first.passed) << first.verdict;
+    EXPECT_FALSE(second.passed) << second.verdict;
+  }
 }
 
 TEST(BeamTwoHandsScene, ShakeEnabledInTheSceneShakesThePairsAndWritesTheVerdicts) {
