@@ -42,9 +42,19 @@ void Run(const ShakeOptions& o) {
   });
   std::printf("scene:   %s (part %.3f kg, hand %s)\n", plan.scene_path.c_str(),
               scene.part.mass.value_or(1.0), hand.name().c_str());
-  std::printf("shake:   %g s per direction (+-x, +-y, +-z of the palm), %g s oscillation, finger "
-              "force %g N, limits %.1f mm / %.1f deg\n",
-              p.duration_s, p.oscillation_s, p.max_finger_force_n, p.slip_m * 1e3,
+  // the grip: the hull mode's springs, or the exact modes' grip for the load within the joints'
+  // caps (ShakeParams::grip_safety, the *_torque_nm caps)
+  char grip[160];
+  if (p.mode == planner::ShakeMode::kConvexHull)
+    std::snprintf(grip, sizeof grip, "convex hull, finger force %g N", p.max_finger_force_n);
+  else
+    std::snprintf(grip, sizeof grip,
+                  "exact mesh (%s), grip for the load x %g, joint caps MCP %g / PIP %g / DIP %g N m",
+                  p.mode == planner::ShakeMode::kExactLinks ? "exact_links" : "exact", p.grip_safety,
+                  p.mcp_torque_nm, p.pip_torque_nm, p.dip_torque_nm);
+  std::printf("shake:   %g s per direction (+-x, +-y, +-z of the palm), %g s oscillation, %s, "
+              "limits %.1f mm / %.1f deg\n",
+              p.duration_s, p.oscillation_s, grip, p.slip_m * 1e3,
               p.slip_angle_rad * 180 / std::numbers::pi);
   std::printf("   id   epsilon  passed  slip_mm  slip_deg  time_to_fall_s\n");
   int passed = 0;
