@@ -17,6 +17,7 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -252,7 +253,8 @@ int Agreement(int argc, char** argv) {
   const std::string csv_path = Flag(argc, argv, "csv", "");
   const std::string strips_dir = Flag(argc, argv, "strips", "");
   const int strips_per = IntFlag(argc, argv, "strips_per", 2, 0);
-  const bool phases = IntFlag(argc, argv, "phases", 0, 0) != 0;
+  const bool phases = IntFlag(argc, argv, "phases", 0, 0) != 0;  // each trial's figures
+  const int only_id = IntFlag(argc, argv, "id", -1, -1);         // that grasp only
   std::optional<graspsim::sim::Renderer> renderer;
   if (!strips_dir.empty()) {
     std::filesystem::create_directories(strips_dir);  // throws, naming the folder, when it cannot
@@ -281,7 +283,6 @@ int Agreement(int argc, char** argv) {
       std::fprintf(stderr, "  rejected %d: %s\n", count, reason.c_str());
     std::vector<GraspResult> chosen;
     int fc = 0, non = 0;
-    const int only_id = IntFlag(argc, argv, "id", -1, -1);
     for (const GraspResult& g : plan.grasps) {
       if (only_id >= 0 && g.id != only_id) continue;
       if (g.usable() && fc < top) {
@@ -347,7 +348,7 @@ int Agreement(int argc, char** argv) {
           for (const graspsim::planner::ShakePhase& ph : reports[i].phases)
             std::fprintf(stderr, "  id %d %-9s squeeze %7.2f N (needs %7.2f)  slip %5.2f mm %5.2f deg%s%s\n",
                          chosen[i].id, ph.name.c_str(), ph.squeeze_n, ph.grip_needed_n, 1e3 * ph.slip_m,
-                         ph.slip_angle_rad * 180 / 3.141592653589793,
+                         ph.slip_angle_rad * 180 / std::numbers::pi,
                          ph.reflex_at_s ? ("  reflex at " + std::to_string(*ph.reflex_at_s)).c_str() : "",
                          ph.fell_at_s ? ("  fell at " + std::to_string(*ph.fell_at_s)).c_str() : "");
         int& strips = chosen[i].force_closure ? fc_strips : non_strips;

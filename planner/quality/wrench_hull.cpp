@@ -391,10 +391,6 @@ WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merg
   return result;
 }
 
-}  // namespace graspsim::planner
-
-namespace graspsim::planner {
-
 WrenchGauge::WrenchGauge(const std::vector<Wrench>& wrenches) : points_(wrenches) {
   if (wrenches.size() < kDim + 1) {
     error_ = "fewer than 7 wrenches";

@@ -64,10 +64,6 @@ enum class Completion {
 WrenchHull ClosestFacetWrenchHull(const std::vector<Wrench>& wrenches, bool merge,
                                   Completion completion, double tolerance, bool need_volume);
 
-}  // namespace graspsim::planner
-
-namespace graspsim::planner {
-
 /// The grasp's least-force decomposition of a wrench: the full hull (Qhull "Qt", simplicial
 /// facets) of the wrenches w_k, kept to write any wrench w as a non-negative combination
 /// sum_k lambda_k w_k = w with the least sum of weights: the linear program min sum lambda,
@@ -84,7 +80,6 @@ class WrenchGauge {
   explicit WrenchGauge(const std::vector<Wrench>& wrenches);
   bool ok() const { return ok_; }
   const std::string& error() const { return error_; }
-  int num_facets() const { return static_cast<int>(offsets_.size()); }
   /// Whether w is a non-negative combination of the wrenches (always, when the origin is
   /// strictly inside the hull: force closure). Requires ok().
   bool Reaches(const Wrench& w) const;
@@ -101,7 +96,7 @@ class WrenchGauge {
   int ExitFacet(const Wrench& w, double* gauge) const;
   std::vector<Wrench> points_;
   std::vector<Wrench> normals_;               // outward unit normals
-  std::vector<double> offsets_;               // n . x + offset = 0, offset < 0
+  std::vector<double> offsets_;               // n . x + offset = 0 (< 0: the origin inside)
   std::vector<std::array<int, 6>> vertices_;  // each facet's 6 vertices (point indices)
   bool ok_ = false;
   std::string error_;

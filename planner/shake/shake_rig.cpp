@@ -353,12 +353,19 @@ std::vector<Wrench> GripEdges(const std::vector<Vector3d>& p_W, const std::vecto
   return edges;
 }
 
+// Whether field a points along b (a ramp of it: the least force scales).
+bool Along(const Vector3d& a, const Vector3d& b) {
+  return a.dot(b) > 0 && a.cross(b).norm() <= 1e-12 * a.norm() * b.norm();
+}
+
 }  // namespace
 
 LoadGrip::LoadGrip(const std::vector<Vector3d>& p_W, const std::vector<Vector3d>& u_W, double mu,
                    double mass, const Vector3d& p_WC)
-    : gauge_(GripEdges(p_W, u_W, mu, p_WC)), mass_(mass) {
-  for (const Wrench& w : GripEdges(p_W, u_W, mu, p_WC)) edge_force_.push_back(w.head<3>());
+    : LoadGrip(GripEdges(p_W, u_W, mu, p_WC), mass) {}
+
+LoadGrip::LoadGrip(const std::vector<Wrench>& edges, double mass) : gauge_(edges), mass_(mass) {
+  for (const Wrench& w : edges) edge_force_.push_back(w.head<3>());
 }
 
 bool LoadGrip::Reaches(const Vector3d& a_W) const {
@@ -368,8 +375,7 @@ bool LoadGrip::Reaches(const Vector3d& a_W) const {
 }
 
 void LoadGrip::Forces(const Vector3d& a_W, std::vector<Vector3d>& f_W, Memo* memo) const {
-  if (memo && !memo->f_W.empty() && a_W.dot(memo->a_W) > 0 &&
-      a_W.cross(memo->a_W).norm() <= 1e-12 * a_W.norm() * memo->a_W.norm()) {
+  if (memo && !memo->f_W.empty() && Along(a_W, memo->a_W)) {
     const double scale = a_W.norm() / memo->a_W.norm();
     f_W.resize(memo->f_W.size());
     for (std::size_t i = 0; i < f_W.size(); ++i) f_W[i] = scale * memo->f_W[i];
@@ -466,24 +472,20 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     memo.fields_W = fields_W;
     memo.reached = memo.grip != nullptr;
     // (a field along the last one's direction is reached if that one was)
-    for (std::size_t k = 0; memo.reached && k < fields_W.size(); ++k) {
-      const Vector3d& a = fields_W[k];
-      const bool along = k > 0 && a.dot(fields_W[k - 1]) > 0 &&
-                         a.cross(fields_W[k - 1]).norm() <= 1e-12 * a.norm() * fields_W[k - 1].norm();
-      memo.reached = along || memo.grip->Reaches(a);
-    }
+    for (std::size_t k = 0; memo.reached && k < fields_W.size(); ++k)
+      memo.reached = (k > 0 && Along(fields_W[k], fields_W[k - 1])) || memo.grip->Reaches(fields_W[k]);
     memo.squeeze = p.min_grip_force_n;
     if (memo.reached) {
       std::vector<Vector3d> f_W;
       LoadGrip::Memo last;
-      double peak = 0;
+      memo.peak = 0;
       for (const Vector3d& a : fields_W) {
         memo.grip->Forces(a, f_W, &last);
         double normal = 0;
         for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
-        peak = std::max(peak, normal);
+        memo.peak = std::max(memo.peak, normal);
       }
-      memo.squeeze = std::max(memo.squeeze, p.standing_grip * peak);
+      memo.squeeze = std::max(memo.squeeze, p.standing_grip * memo.peak);
     } else {
       memo.squeeze = GripForce(grasp, part, p, fields_W, shares);
     }
@@ -533,13 +535,9 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     if (fresh) {
       std::vector<Vector3d> f_W;
       LoadGrip::Memo last;
-      memo.peak = 0;
       memo.fit = kInfinity;
       for (const Vector3d& a : fields_W) {
         grip->Forces(a, f_W, &last);
-        double normal = 0;
-        for (std::size_t i = 0; i < f_W.size(); ++i) normal += f_W[i].dot(contact_u[i]);
-        memo.peak = std::max(memo.peak, normal);
         for (const LinkDrive& d : drives) {
           const Vector3d total = d.squeeze + d.X_WJ.linear().transpose() * f_W[d.index];
           for (int k = 0; k < 3; ++k)
@@ -617,10 +615,9 @@ Rig BuildLinksRig(sim::DynamicsWorld& world, const PreparedGrasp& grasp, const P
     load.squeeze_J = fit * d.squeeze;
     // its share of the load: its contact's share of the part's m g, and the field on its own
     // link (the palm pulls the link, the link holds the part)
-    const Matrix3d R_JW = d.X_WJ.linear().transpose();
-    load.load_J = grip ? Matrix3d(link_mass * R_JW)
-                       : Matrix3d(R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
-                                          link_mass * Matrix3d::Identity()));
+    load.load_J = grip ? Matrix3d(link_mass * load.R_JW)
+                       : Matrix3d(load.R_JW * (-part.mass * shares.block<3, 3>(3 * d.index, 0) +
+                                               link_mass * Matrix3d::Identity()));
     rig.link_loads.push_back(load);
   }
   return rig;

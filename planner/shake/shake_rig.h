@@ -73,7 +73,8 @@ struct LinkLoad {
 
 /// Links mode: the contact forces that hold the part's load with the least total normal force,
 /// each inside its friction cone narrowed by ShakeParams::grip_safety (planner::WrenchGauge over
-/// the contact links' cone edges), scaled by `fit` (the fingers' strength).
+/// the contact links' cone edges); the rig scales them by the fingers' strength
+/// (Rig::load_grip_fit).
 class LoadGrip {
  public:
   /// From the contact links (ContactLinks order), their cones' edges with mu (narrowed), the
@@ -96,6 +97,7 @@ class LoadGrip {
               Memo* memo = nullptr) const;
 
  private:
+  LoadGrip(const std::vector<Wrench>& edges, double mass);
   void Solve(const Eigen::Vector3d& a_W, std::vector<Eigen::Vector3d>& f_W) const;
   WrenchGauge gauge_;
   std::vector<Eigen::Vector3d> edge_force_;  // every cone edge's force, 8 per contact link
@@ -112,8 +114,8 @@ struct GripCache {
   std::vector<Eigen::Vector3d> fields_W;  ///< the fields the values below are for
   bool reached = false;                   ///< the least-force grip holds every one of them
   double squeeze = 0;                     ///< the balanced squeeze (N)
-  /// least-force grip: its peak total normal force (N), and the scale at which it and the
-  /// standing squeeze reach the caps' share
+  /// least-force grip (reached): its peak total normal force (N), and the scale (<= 1 once
+  /// clamped) at which it and the standing squeeze reach the caps' share
   double peak = 0, fit = 1;
 };
 
